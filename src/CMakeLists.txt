@@ -1,0 +1,41 @@
+# The library: one object library, linked into a shared and a static library (compiled once).
+file(GLOB_RECURSE GL_COMPAT_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+
+# Generated: stubs for every declared entry point not implemented yet, the proc-address table
+# and the coverage table. tools/gen_dispatch.py scans the sources for GLAPIENTRY definitions.
+set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(GLOB_RECURSE GL_COMPAT_TEST_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/conformance/cases/*.cpp)
+add_custom_command(
+  OUTPUT ${GEN_DIR}/Dispatch.cpp ${GEN_DIR}/coverage.md
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/gen_dispatch.py
+          --include ${PROJECT_SOURCE_DIR}/include/gl_compat
+          --sources ${PROJECT_SOURCE_DIR}/src
+          --tests ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/conformance/cases
+          --out-cpp ${GEN_DIR}/Dispatch.cpp --out-coverage ${GEN_DIR}/coverage.md
+  DEPENDS ${PROJECT_SOURCE_DIR}/tools/gen_dispatch.py ${GL_COMPAT_SOURCES} ${GL_COMPAT_TEST_SOURCES}
+          ${PROJECT_SOURCE_DIR}/include/gl_compat/GL/gl.h ${PROJECT_SOURCE_DIR}/include/gl_compat/GL/glext.h
+          ${PROJECT_SOURCE_DIR}/include/gl_compat/GL/glu.h
+  COMMENT "Generating entry-point stubs and coverage table")
+
+add_library(gl_compat_obj OBJECT ${GL_COMPAT_SOURCES} ${GEN_DIR}/Dispatch.cpp)
+target_include_directories(gl_compat_obj
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include/gl_compat>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(gl_compat_obj PRIVATE ${GL_COMPAT_WARNINGS} -fvisibility=hidden)
+target_compile_definitions(gl_compat_obj PRIVATE GL_COMPAT_BUILDING=1)
+
+add_library(gl_compat SHARED $<TARGET_OBJECTS:gl_compat_obj>)
+add_library(gl_compat_static STATIC $<TARGET_OBJECTS:gl_compat_obj>)
+set_target_properties(gl_compat_static PROPERTIES OUTPUT_NAME gl_compat)
+set_target_properties(gl_compat PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+foreach(t gl_compat gl_compat_static)
+  target_include_directories(${t} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include/gl_compat>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gl_compat>)
+  target_link_libraries(${t} PRIVATE Threads::Threads m)
+endforeach()
+find_package(Threads REQUIRED)
+add_library(gl_compat::gl_compat ALIAS gl_compat)
+add_library(gl_compat::gl_compat_static ALIAS gl_compat_static)
