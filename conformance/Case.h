@@ -27,6 +27,10 @@ struct Case {
 inline constexpr unsigned char kSentinel[4] = {7, 11, 13, 127};
 
 int registerCase(const Case& c);  // defined by the harness
+// Records a named value (a queried integer, a glGetError result...) for the current case. The
+// runner compares recorded values between the two programs exactly; a probe case may draw
+// nothing and only record. Keys are unique within a case.
+void record(const char* key, double value);
 const Case* cases(int* count);    // all registered cases, in registration order
 
 }  // namespace conf
