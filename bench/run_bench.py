@@ -188,8 +188,8 @@ def markdown(results):
                        f"{r['mpixels_per_s']:.1f} | {r['mtriangles_per_s']:.3f} | "
                        f"{fmt(r.get('vs_llvmpipe'), '.2f')} | {r['peak_rss_kb'] / 1024:.1f} | "
                        f"{r['renderer']} |")
-        for note in data.get("notes", []):
-            out.append(f"\n- {note}")
+        if data.get("notes"):
+            out += [""] + [f"- {note}" for note in data["notes"]]
         out.append("")
     if results["skipped"]:
         out += ["## Skipped", ""] + [f"- {s}" for s in results["skipped"]] + [""]
@@ -296,6 +296,24 @@ def main():
                 entry["notes"].append(
                     f"{impl['name']} covers {r['covered_pixels']} pixels, {impl['baseline']} "
                     f"{base['covered_pixels']}: the ratio compares different work")
+        # Image checks, not judgements (the conformance suite judges differences): our output
+        # must not depend on the thread count or on the run (DESIGN.md "Numerics"), and matching
+        # llvmpipe's image bit for bit is worth knowing.
+        for name, r in res.items():
+            hashes = sorted({x["image_hash"] for x in runs[(scene, name)]})
+            if len(hashes) > 1:
+                entry["notes"].append(f"{name}: the image differs between runs ({hashes})")
+        if "gl_compat-1t" in res and "gl_compat-all" in res and \
+                res["gl_compat-1t"]["image_hash"] != res["gl_compat-all"]["image_hash"]:
+            entry["notes"].append("gl_compat: the image depends on the thread count "
+                                  "(1 thread and all threads differ)")
+        if "llvmpipe-1t" in res:
+            for name in ("gl_compat-1t", "gl_compat-all"):
+                if name in res:
+                    same = res[name]["image_hash"] == res["llvmpipe-1t"]["image_hash"]
+                    res[name]["image_matches_llvmpipe"] = same
+                    entry["notes"].append(f"{name}: image {'identical to' if same else 'differs from'}"
+                                          " llvmpipe's")
         ratios = {}
         for ours, ref in (("gl_compat-1t", "llvmpipe-1t"), ("gl_compat-all", "llvmpipe-all"),
                           ("softpipe", "llvmpipe-1t")):
