@@ -51,7 +51,7 @@ def block_text(reg, block, in_gl_h):
         if in_gl_h:
             out += [proto_line(c) for c in commands]
         else:
-            out.append("#ifdef GL_GLEXT_PROTOTYPES")
+            out.append("#if defined(GL_GLEXT_PROTOTYPES) || defined(GL_COMPAT_BUILDING)")
             out += [proto_line(c) for c in commands]
             out.append("#endif")
     out.append("#endif /* %s */" % name)
@@ -87,10 +87,12 @@ def gl_h(reg, blocks):
 #endif
 
 /* The library is built with -fvisibility=hidden: declarations carry default visibility so a
- * definition of any entry point is exported. */
+ * definition of any entry point is exported. No `extern` in it (as in Mesa's gl.h): function
+ * declarations are extern anyway, and `extern "C" GLAPI void GLAPIENTRY glFoo(...) {...}`
+ * must stay valid C++ in the implementation. */
 #ifndef GLAPI
 #if defined(__GNUC__) || defined(__clang__)
-#define GLAPI extern __attribute__((visibility("default")))
+#define GLAPI __attribute__((visibility("default")))
 #else
 #define GLAPI extern
 #endif
@@ -125,7 +127,9 @@ extern "C" {
 def glext_h(reg, blocks):
     head = """/* glext.h — gl_compat's OpenGL extension header: GL 1.4, GL 1.5 and the extensions
  * gl_compat advertises. Enums and PFN...PROC typedefs always; prototypes when
- * GL_GLEXT_PROTOTYPES is defined (Mesa's convention). Each GL_<ext> macro is defined exactly
+ * GL_GLEXT_PROTOTYPES is defined (Mesa's convention; the library itself is built with
+ * GL_COMPAT_BUILDING, which shows them too, so that every definition in src/ gets C linkage
+ * and default visibility from its prototype). Each GL_<ext> macro is defined exactly
  * when its declarations are here. C and C++.
  * %s
  */

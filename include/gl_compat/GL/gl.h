@@ -23,10 +23,12 @@
 #endif
 
 /* The library is built with -fvisibility=hidden: declarations carry default visibility so a
- * definition of any entry point is exported. */
+ * definition of any entry point is exported. No `extern` in it (as in Mesa's gl.h): function
+ * declarations are extern anyway, and `extern "C" GLAPI void GLAPIENTRY glFoo(...) {...}`
+ * must stay valid C++ in the implementation. */
 #ifndef GLAPI
 #if defined(__GNUC__) || defined(__clang__)
-#define GLAPI extern __attribute__((visibility("default")))
+#define GLAPI __attribute__((visibility("default")))
 #else
 #define GLAPI extern
 #endif
