@@ -1,0 +1,25 @@
+# tests/headers/HeadersCompile.cmake — include() it from tests/CMakeLists.txt (after the
+# gl_compat targets exist). Builds tests/headers/HeadersCompile.c four ways — C99 and C++20,
+# with and without GL_GLEXT_PROTOTYPES — with the project's warnings plus -pedantic, links each
+# against gl_compat, and registers each as a CTest test (headers_compile_<lang>[_prototypes]).
+set(_gl_compat_hc_src ${CMAKE_CURRENT_LIST_DIR}/HeadersCompile.c)
+set(_gl_compat_hc_cpp ${CMAKE_CURRENT_BINARY_DIR}/HeadersCompile.cpp)
+configure_file(${_gl_compat_hc_src} ${_gl_compat_hc_cpp} COPYONLY)
+foreach(_lang c cxx)
+  foreach(_proto "" "_prototypes")
+    set(_name headers_compile_${_lang}${_proto})
+    if(_lang STREQUAL "c")
+      add_executable(${_name} ${_gl_compat_hc_src})
+      set_target_properties(${_name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+    else()
+      add_executable(${_name} ${_gl_compat_hc_cpp})
+      set_target_properties(${_name} PROPERTIES CXX_STANDARD 20 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+    endif()
+    if(_proto)
+      target_compile_definitions(${_name} PRIVATE GL_GLEXT_PROTOTYPES)
+    endif()
+    target_compile_options(${_name} PRIVATE ${GL_COMPAT_WARNINGS} -pedantic)
+    target_link_libraries(${_name} PRIVATE gl_compat::gl_compat)
+    add_test(NAME ${_name} COMMAND ${_name})
+  endforeach()
+endforeach()
