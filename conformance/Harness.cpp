@@ -13,7 +13,8 @@
 // and appends one line to OUTDIR/cases.tsv, flushed at once, so that after a crash the runner
 // knows which cases finished:
 //   NAME \t TAGS \t W \t H [\t KEY=VALUE]...     (recorded values, "%.17g"; glGetError_end last)
-// OUTDIR/info.txt holds GL_RENDERER/GL_VERSION/GL_VENDOR of the first context and the
+// OUTDIR/running.txt names the case being rendered (removed after a clean run), so the runner can
+// name the case a crash or a hang happened in. OUTDIR/info.txt holds GL_RENDERER/GL_VERSION/GL_VENDOR of the first context and the
 // environment variables that change how either side renders.
 //
 // Exit status: 0 when every selected case was rendered; 2 for bad usage; 3 when a context cannot
@@ -293,8 +294,14 @@ int main(int argc, char** argv) {
     }
     if (ctx) OSMesaDestroyContext(ctx);
   }
+  const std::string runningPath = outdir + "/running.txt";
   for (const conf::Case* c : selected) {
     const int w = c->width, h = c->height;
+    const std::string running = std::string(c->name) + "\n";
+    if (!writeFile(runningPath, running.data(), running.size())) {
+      std::fprintf(stderr, "conf: cannot write %s\n", runningPath.c_str());
+      return 4;
+    }
     std::vector<unsigned char> buf(size_t(w) * h * 4);
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
     if (!ctx) {
@@ -350,6 +357,7 @@ int main(int argc, char** argv) {
 #ifdef GL_COMPAT_OURS
   gl_compatSetTriangleHook(nullptr, nullptr);
 #endif
+  std::remove(runningPath.c_str());
   if (std::fclose(tsv) != 0) {
     std::fprintf(stderr, "conf: cannot write %s\n", tsvPath.c_str());
     return 4;
