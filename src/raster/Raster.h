@@ -1,0 +1,39 @@
+// src/raster/Raster.h — what the vertex stage hands the rasterizer: window-space triangles and
+// one validated, immutable description of the draw (RasterState). The raster room never
+// looks at GL state.
+#pragma once
+#include <gl_compat.h>
+
+#include "raster/Framebuffer.h"
+#include "raster/PipelineKey.h"
+
+namespace gl_compat {
+
+struct WinVertex {
+  float x, y, z;   // window coordinates (z in [0,1] after the depth-range transform)
+  float oow;       // 1 / w_clip
+  float color[4];  // clamped to [0,1]
+};
+
+struct RasterState {
+  RasterKey key;            // per draw; perspective is decided per triangle
+  Framebuffer* fb = nullptr;
+  int rect[4] = {0, 0, 0, 0};  // x0, y0, x1, y1 (exclusive): framebuffer ∩ scissor
+  bool cullFront = false, cullBack = false;
+  bool frontIsCCW = true;
+  bool forceGeneric = false;   // GL_COMPAT_GENERIC=1
+  GLCompatStats* stats = nullptr;
+  GLCompatTriangleHook hook = nullptr;
+  void* hookUser = nullptr;
+};
+
+// Rasterizes one triangle. flatColor is the provoking vertex's colour when the shade model is
+// flat (key.smooth false), else ignored. Culling and degenerate rejection happen here, on the
+// snapped coordinates, as the reference does (SPEC_NOTES 5.1).
+void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex& v1,
+                    const WinVertex& v2, const float* flatColor);
+
+// The process-wide triangle hook (gl_compat.h).
+void currentTriangleHook(GLCompatTriangleHook* hook, void** user);
+
+}  // namespace gl_compat

@@ -1,0 +1,312 @@
+// src/raster/Rasterizer.cpp — triangle setup and the raster core: fixed-point edge functions
+// on the 1/256-pixel lattice, 2x2 quads with coverage masks, the fragment pipeline in spec
+// order. One generic body, instantiated on RasterKey values for speed (DESIGN.md "State,
+// keys, uniforms"); GL_COMPAT_GENERIC=1 forces the runtime-key instance of the same body.
+#include "raster/Raster.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cstring>
+#include <utility>
+
+#include "raster/Numeric.h"
+
+namespace gl_compat {
+namespace {
+
+// Subpixel precision: vertices snap to 1/256 pixel, round to nearest (SPEC_NOTES 5.1,
+// llvmpipe FIXED_ORDER 8). Window coordinates are bounded by clipping to the viewport, whose
+// dimensions are at most 16384 = 2^14: snapped coordinates fit in 2^23 (with margin), edge
+// deltas in 2^24, and every edge-function term A*px, B*py, C in 2^24 * 2^24 = 2^48 < 2^63.
+constexpr int kSubpixelBits = 8;
+constexpr float kSubpixelScale = float(1 << kSubpixelBits);
+
+std::atomic<GLCompatTriangleHook> gHook{nullptr};
+std::atomic<void*> gHookUser{nullptr};
+
+struct Plane {  // a(px, py) = c + dx*px + dy*py, at the centre of pixel (px, py)
+  float c = 0, dx = 0, dy = 0;
+  float at(int px, int py) const { return c + dx * float(px) + dy * float(py); }
+};
+
+struct Setup {
+  int64_t A[3], B[3], C[3];  // E_i(px,py) = A*px + B*py + C >= 0 inside (tie bias folded into C)
+  int x0, y0, x1, y1;        // candidate pixels: bounding box ∩ rect, exclusive upper bounds
+  Plane z, oow, col[4];      // col is col*oow when perspective
+  float flat[4];
+};
+
+// --- keys: a static key folds every test at compile time, a dynamic key tests at run time.
+template <RasterKey K>
+struct StaticKey {
+  static constexpr DepthFunc depthFunc() { return K.depthFunc; }
+  static constexpr bool depthWrite() { return K.depthWrite; }
+  static constexpr bool depth16() { return K.depth16; }
+  static constexpr bool smooth() { return K.smooth; }
+  static constexpr bool perspective() { return K.perspective; }
+  static constexpr uint8_t colorWrite() { return K.colorWrite; }
+};
+struct DynamicKey {
+  RasterKey k;
+  DepthFunc depthFunc() const { return k.depthFunc; }
+  bool depthWrite() const { return k.depthWrite; }
+  bool depth16() const { return k.depth16; }
+  bool smooth() const { return k.smooth; }
+  bool perspective() const { return k.perspective; }
+  uint8_t colorWrite() const { return k.colorWrite; }
+};
+
+inline bool depthPasses(DepthFunc f, uint32_t frag, uint32_t stored) {
+  switch (f) {
+    case DepthFunc::Never: return false;
+    case DepthFunc::Less: return frag < stored;
+    case DepthFunc::Equal: return frag == stored;
+    case DepthFunc::LEqual: return frag <= stored;
+    case DepthFunc::Greater: return frag > stored;
+    case DepthFunc::NotEqual: return frag != stored;
+    case DepthFunc::GEqual: return frag >= stored;
+    default: return true;  // Always (Off never reaches here)
+  }
+}
+
+// One 2x2 quad: lanes 0..3 are (x,y), (x+1,y), (x,y+1), (x+1,y+1). The stages run in the
+// order of GL 1.5 chapters 3.8–4.1; a stage the key turns off compiles away.
+template <class K>
+inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int qy, unsigned live,
+                      GLCompatStats& st) {
+  ++st.quadsShaded;
+  st.fragmentsShaded += unsigned(__builtin_popcount(live));
+  const int W = fb.width;
+
+  // Depth test (§4.1.5). z is linear in window space; stored with rounding (SPEC_NOTES 5.3).
+  if (key.depthFunc() != DepthFunc::Off) {
+    ++st.depthTests;
+    const float zmax = key.depth16() ? 65535.0f : 16777215.0f;
+    for (int i = 0; i < 4; ++i) {
+      if (!(live & (1u << i))) continue;
+      const int px = qx + (i & 1), py = qy + (i >> 1);
+      float z = s.z.at(px, py);
+      z = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
+      const uint32_t zi = uint32_t(roundEven(z * zmax));
+      const size_t idx = size_t(py) * size_t(W) + size_t(px);
+      const uint32_t stored = key.depth16() ? fb.depth16[idx] : fb.depth32[idx];
+      if (!depthPasses(key.depthFunc(), zi, stored)) {
+        live &= ~(1u << i);
+        continue;
+      }
+      if (key.depthWrite()) {
+        if (key.depth16()) fb.depth16[idx] = uint16_t(zi);
+        else fb.depth32[idx] = zi;
+      }
+    }
+    if (!live) return;
+  }
+
+  if (key.colorWrite() == 0) return;
+
+  // Colour: flat, or interpolated (perspective-correct through 1/w, SPEC_NOTES 5.2).
+  float rgba[4][4];
+  for (int i = 0; i < 4; ++i) {
+    const int px = qx + (i & 1), py = qy + (i >> 1);
+    if (!key.smooth()) {
+      for (int c = 0; c < 4; ++c) rgba[i][c] = s.flat[c];
+    } else if (key.perspective()) {
+      const float w = 1.0f / s.oow.at(px, py);
+      for (int c = 0; c < 4; ++c) rgba[i][c] = s.col[c].at(px, py) * w;
+    } else {
+      for (int c = 0; c < 4; ++c) rgba[i][c] = s.col[c].at(px, py);
+    }
+  }
+  if (key.smooth() && key.perspective()) ++st.perspectiveQuads;
+
+  // Colour mask and write (§4.2.2).
+  for (int i = 0; i < 4; ++i) {
+    if (!(live & (1u << i))) continue;
+    const int px = qx + (i & 1), py = qy + (i >> 1);
+    uint8_t out[4] = {toUnorm8(rgba[i][0]), toUnorm8(rgba[i][1]), toUnorm8(rgba[i][2]),
+                      toUnorm8(rgba[i][3])};
+    uint32_t* dst = fb.color.data() + size_t(py) * size_t(W) + size_t(px);
+    if (key.colorWrite() == 0xF) {
+      std::memcpy(dst, out, 4);
+    } else {
+      uint8_t cur[4];
+      std::memcpy(cur, dst, 4);
+      for (int c = 0; c < 4; ++c)
+        if (key.colorWrite() & (1u << c)) cur[c] = out[c];
+      std::memcpy(dst, cur, 4);
+    }
+    ++st.fragmentsWritten;
+  }
+}
+
+template <class K>
+void rasterCore(const K& key, const Setup& s, const RasterState& rs) {
+  GLCompatStats& st = *rs.stats;
+  Framebuffer& fb = *rs.fb;
+  const int qx0 = s.x0 & ~1, qy0 = s.y0 & ~1;
+  for (int qy = qy0; qy < s.y1; qy += 2) {
+    // Lanes outside the candidate rectangle (the quad grid is aligned to even pixels).
+    unsigned rowMask = 0xF;
+    if (qy < s.y0) rowMask &= 0xC;
+    if (qy + 1 >= s.y1) rowMask &= 0x3;
+    int64_t e[3];
+    for (int k = 0; k < 3; ++k) e[k] = s.A[k] * qx0 + s.B[k] * qy + s.C[k];
+    for (int qx = qx0; qx < s.x1; qx += 2) {
+      unsigned m = rowMask;
+      if (qx < s.x0) m &= 0xA;
+      if (qx + 1 >= s.x1) m &= 0x5;
+      for (int k = 0; k < 3; ++k) {
+        const int64_t a = s.A[k], b = s.B[k], v = e[k];
+        m &= (v >= 0 ? 1u : 0u) | (v + a >= 0 ? 2u : 0u) | (v + b >= 0 ? 4u : 0u) |
+             (v + a + b >= 0 ? 8u : 0u);
+        e[k] = v + 2 * a;
+      }
+      if (m) shadeQuad(key, s, fb, qx, qy, m, st);
+    }
+  }
+}
+
+using CoreFn = void (*)(const Setup&, const RasterState&, const RasterKey&);
+
+template <RasterKey K>
+void coreStatic(const Setup& s, const RasterState& rs, const RasterKey&) {
+  rasterCore(StaticKey<K>{}, s, rs);
+}
+void coreGeneric(const Setup& s, const RasterState& rs, const RasterKey& k) {
+  ++rs.stats->genericPathDraws;
+  rasterCore(DynamicKey{k}, s, rs);
+}
+
+// The keys worth a specialisation: smooth/flat × perspective/affine × depth off/LESS/LEQUAL.
+constexpr RasterKey mk(DepthFunc f, bool smooth, bool persp) {
+  RasterKey k{};
+  k.depthFunc = f;
+  k.depthWrite = f != DepthFunc::Off;
+  k.smooth = smooth;
+  k.perspective = persp;
+  return k;
+}
+constexpr RasterKey kSpecialised[] = {
+    mk(DepthFunc::Off, true, false),    mk(DepthFunc::Off, true, true),
+    mk(DepthFunc::Off, false, false),   mk(DepthFunc::Off, false, true),
+    mk(DepthFunc::Less, true, false),   mk(DepthFunc::Less, true, true),
+    mk(DepthFunc::Less, false, false),  mk(DepthFunc::Less, false, true),
+    mk(DepthFunc::LEqual, true, false), mk(DepthFunc::LEqual, true, true),
+    mk(DepthFunc::LEqual, false, false), mk(DepthFunc::LEqual, false, true),
+};
+template <size_t... I>
+constexpr std::array<CoreFn, sizeof...(I)> makeTable(std::index_sequence<I...>) {
+  return {&coreStatic<kSpecialised[I]>...};
+}
+constexpr auto kTable = makeTable(std::make_index_sequence<std::size(kSpecialised)>{});
+
+CoreFn selectCore(const RasterKey& k, bool forceGeneric) {
+  if (!forceGeneric)
+    for (size_t i = 0; i < std::size(kSpecialised); ++i)
+      if (kSpecialised[i] == k) return kTable[i];
+  return &coreGeneric;
+}
+
+inline int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// Plane through three values at the (unsnapped) vertex positions, evaluated at pixel centres.
+Plane makePlane(const double x[3], const double y[3], double det, float a0, float a1, float a2) {
+  Plane p;
+  const double d1 = double(a1) - a0, d2 = double(a2) - a0;
+  const double dx = (d1 * (y[2] - y[0]) - d2 * (y[1] - y[0])) / det;
+  const double dy = (d2 * (x[1] - x[0]) - d1 * (x[2] - x[0])) / det;
+  p.dx = float(dx);
+  p.dy = float(dy);
+  p.c = float(double(a0) + dx * (0.5 - x[0]) + dy * (0.5 - y[0]));
+  return p;
+}
+
+}  // namespace
+
+void currentTriangleHook(GLCompatTriangleHook* hook, void** user) {
+  *hook = gHook.load(std::memory_order_acquire);
+  *user = gHookUser.load(std::memory_order_acquire);
+}
+
+void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex& v1,
+                    const WinVertex& v2, const float* flatColor) {
+  GLCompatStats& st = *rs.stats;
+  const WinVertex* v[3] = {&v0, &v1, &v2};
+  // Snap: X = round((x - 0.5) * 256): pixel centres land on multiples of 256 (SPEC_NOTES 5.1).
+  int64_t X[3], Y[3];
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(v[i]->x) || !std::isfinite(v[i]->y) || !std::isfinite(v[i]->z)) {
+      ++st.trianglesDegenerate;
+      return;
+    }
+    X[i] = roundEven((v[i]->x - 0.5f) * kSubpixelScale);
+    Y[i] = roundEven((v[i]->y - 0.5f) * kSubpixelScale);
+  }
+  const int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+  if (area == 0) {
+    ++st.trianglesDegenerate;
+    return;
+  }
+  const bool ccw = area > 0;
+  const bool front = ccw == rs.frontIsCCW;
+  if ((front && rs.cullFront) || (!front && rs.cullBack)) {
+    ++st.trianglesCulled;
+    return;
+  }
+  if (rs.hook) {
+    const double xy[6] = {v0.x, v0.y, v1.x, v1.y, v2.x, v2.y};
+    rs.hook(rs.hookUser, xy);
+  }
+
+  Setup s;
+  // Edges of the counter-clockwise order (y up): interior to the left of each directed edge.
+  const int order[3] = {0, ccw ? 1 : 2, ccw ? 2 : 1};
+  for (int k = 0; k < 3; ++k) {
+    const int a = order[k], b = order[(k + 1) % 3];
+    const int64_t dx = X[b] - X[a], dy = Y[b] - Y[a];
+    // Tie rule (SPEC_NOTES 5.1, llvmpipe bottom_edge_rule): a centre exactly on a left edge
+    // (dy < 0 going counter-clockwise) or a bottom edge (dy == 0, dx > 0) is inside.
+    const bool inclusive = dy < 0 || (dy == 0 && dx > 0);
+    s.A[k] = -dy * (1 << kSubpixelBits);
+    s.B[k] = dx * (1 << kSubpixelBits);
+    s.C[k] = dy * X[a] - dx * Y[a] + (inclusive ? 0 : -1);
+  }
+  const int64_t xmin = std::min({X[0], X[1], X[2]}), xmax = std::max({X[0], X[1], X[2]});
+  const int64_t ymin = std::min({Y[0], Y[1], Y[2]}), ymax = std::max({Y[0], Y[1], Y[2]});
+  s.x0 = int(std::max<int64_t>(rs.rect[0], -floorDiv(-xmin, 256)));
+  s.y0 = int(std::max<int64_t>(rs.rect[1], -floorDiv(-ymin, 256)));
+  s.x1 = int(std::min<int64_t>(rs.rect[2], floorDiv(xmax, 256) + 1));
+  s.y1 = int(std::min<int64_t>(rs.rect[3], floorDiv(ymax, 256) + 1));
+  if (s.x0 >= s.x1 || s.y0 >= s.y1) return;
+  ++st.trianglesRasterized;
+
+  // Attribute planes from the unsnapped float positions (SPEC_NOTES 5.2).
+  const double px[3] = {v0.x, v1.x, v2.x}, py[3] = {v0.y, v1.y, v2.y};
+  double det = (px[1] - px[0]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[1] - py[0]);
+  if (det == 0.0) det = 1e-30;  // snapped area is non-zero: keep planes finite
+  s.z = makePlane(px, py, det, v0.z, v1.z, v2.z);
+  RasterKey key = rs.key;
+  key.perspective = key.smooth && !(v0.oow == v1.oow && v1.oow == v2.oow);
+  if (key.smooth) {
+    if (key.perspective) {
+      s.oow = makePlane(px, py, det, v0.oow, v1.oow, v2.oow);
+      for (int c = 0; c < 4; ++c)
+        s.col[c] = makePlane(px, py, det, v0.color[c] * v0.oow, v1.color[c] * v1.oow,
+                             v2.color[c] * v2.oow);
+    } else {
+      for (int c = 0; c < 4; ++c)
+        s.col[c] = makePlane(px, py, det, v0.color[c], v1.color[c], v2.color[c]);
+    }
+  } else {
+    for (int c = 0; c < 4; ++c) s.flat[c] = flatColor[c];
+  }
+  selectCore(key, rs.forceGeneric)(s, rs, key);
+}
+
+}  // namespace gl_compat
+
+extern "C" GLAPI void GLAPIENTRY gl_compatSetTriangleHook(GLCompatTriangleHook hook, void* user) {
+  gl_compat::gHookUser.store(user, std::memory_order_release);
+  gl_compat::gHook.store(hook, std::memory_order_release);
+}

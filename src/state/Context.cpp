@@ -1,0 +1,134 @@
+// src/state/Context.cpp — context lifetime, the current-context pointer (the one piece of
+// mutable global state, thread-local), validation of state into a draw description.
+#include "state/Context.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <set>
+#include <string>
+
+namespace gl_compat {
+namespace {
+thread_local Context* tCurrent = nullptr;
+
+DepthFunc depthFuncFromGL(GLenum f) {
+  switch (f) {
+    case GL_NEVER: return DepthFunc::Never;
+    case GL_LESS: return DepthFunc::Less;
+    case GL_EQUAL: return DepthFunc::Equal;
+    case GL_LEQUAL: return DepthFunc::LEqual;
+    case GL_GREATER: return DepthFunc::Greater;
+    case GL_NOTEQUAL: return DepthFunc::NotEqual;
+    case GL_GEQUAL: return DepthFunc::GEqual;
+    default: return DepthFunc::Always;
+  }
+}
+}  // namespace
+
+Context::Context(int depthBits, int stencilBits, int accumBits, GLenum format)
+    : osmesaFormat(format) {
+  fb.configure(depthBits, stencilBits, accumBits);
+  const char* prof = std::getenv("GL_COMPAT_PROFILE");
+  if (prof && std::strcmp(prof, "llvmpipe") == 0) profile = GL_COMPAT_PROFILE_LLVMPIPE;
+  const char* gen = std::getenv("GL_COMPAT_GENERIC");
+  forceGeneric = gen && std::strcmp(gen, "0") != 0 && gen[0] != '\0';
+}
+
+Context* Context::current() { return tCurrent; }
+void Context::setCurrent(Context* c) { tCurrent = c; }
+
+void recordCurrentError(unsigned int error) {
+  if (Context* c = Context::current()) c->recordError(GLenum(error));
+}
+
+void reportMissingOnce(const char* what) {
+  static std::mutex m;
+  static std::set<std::string> seen;
+  std::lock_guard<std::mutex> lock(m);
+  if (seen.insert(what).second) std::fprintf(stderr, "gl_compat: %s is not implemented\n", what);
+}
+
+void Context::validate() {
+  if (!dirty) return;
+  VertexState& vs = vertexState;
+  vs.modelview = st.modelview.top();
+  vs.mvp = st.projection.top() * st.modelview.top();
+  vs.numUserPlanes = 0;
+  for (int p = 0; p < kMaxClipPlanes; ++p)
+    if (st.clipPlaneEnabled & (1u << p)) vs.userPlane[vs.numUserPlanes++] = st.clipPlane[p];
+  // Viewport transform (§2.11.1): window = ndc * scale + offset, in float like the reference.
+  const float w = float(st.viewport[2]), h = float(st.viewport[3]);
+  vs.vpScale[0] = w * 0.5f;
+  vs.vpOffset[0] = float(st.viewport[0]) + w * 0.5f;
+  vs.vpScale[1] = h * 0.5f;
+  vs.vpOffset[1] = float(st.viewport[1]) + h * 0.5f;
+  const float n = float(st.depthRange[0]), f = float(st.depthRange[1]);
+  vs.vpScale[2] = (f - n) * 0.5f;
+  vs.vpOffset[2] = (n + f) * 0.5f;
+  vs.flat = st.shadeModel == GL_FLAT;
+
+  RasterState& rs = rasterState;
+  RasterKey key{};
+  const bool depthOn = st.depthTest && fb.depthBits > 0;
+  key.depthFunc = depthOn ? depthFuncFromGL(st.depthFunc) : DepthFunc::Off;
+  key.depthWrite = depthOn && st.depthMask;
+  key.depth16 = fb.depthBits == 16;
+  key.smooth = !vs.flat;
+  key.perspective = true;
+  key.colorWrite = uint8_t((st.colorMask[0] ? 1 : 0) | (st.colorMask[1] ? 2 : 0) |
+                           (st.colorMask[2] ? 4 : 0) | (st.colorMask[3] ? 8 : 0));
+  rs.key = key;
+  rs.fb = &fb;
+  rs.rect[0] = 0;
+  rs.rect[1] = 0;
+  rs.rect[2] = fb.width;
+  rs.rect[3] = fb.height;
+  if (st.scissorTest) {  // §4.1.2, folded into the rectangle the rasterizer visits
+    rs.rect[0] = std::max(rs.rect[0], st.scissor[0]);
+    rs.rect[1] = std::max(rs.rect[1], st.scissor[1]);
+    rs.rect[2] = std::min<long long>(rs.rect[2], (long long)st.scissor[0] + st.scissor[2]);
+    rs.rect[3] = std::min<long long>(rs.rect[3], (long long)st.scissor[1] + st.scissor[3]);
+  }
+  rs.cullFront = st.cullFaceEnabled && (st.cullFace == GL_FRONT || st.cullFace == GL_FRONT_AND_BACK);
+  rs.cullBack = st.cullFaceEnabled && (st.cullFace == GL_BACK || st.cullFace == GL_FRONT_AND_BACK);
+  rs.frontIsCCW = st.frontFace == GL_CCW;
+  rs.forceGeneric = forceGeneric;
+  rs.stats = &stats;
+  dirty = 0;
+}
+
+void Context::flushBatch() {
+  if (batch.mode == GL_POINTS || batch.mode == GL_LINES || batch.mode == GL_LINE_STRIP ||
+      batch.mode == GL_LINE_LOOP) {
+    if (!batch.pos.empty()) reportMissingOnce("rasterization of points and lines");
+    return;
+  }
+  if (batch.mode == GL_QUADS) {
+    // Mesa merges a quads draw only onto one whose vertex count is a multiple of four.
+    if (pending.pos.size() % 4 != 0) drawPending();
+    pending.mode = GL_QUADS;
+    pending.pos.insert(pending.pos.end(), batch.pos.begin(), batch.pos.end());
+    pending.color.insert(pending.color.end(), batch.color.begin(), batch.color.end());
+    return;
+  }
+  flushVertices();
+  draw(batch);
+}
+
+void Context::drawPending() {
+  draw(pending);
+  pending.clear();
+}
+
+void Context::draw(const VertexBatch& b) {
+  if (st.polygonMode[0] != GL_FILL || st.polygonMode[1] != GL_FILL)
+    reportMissingOnce("glPolygonMode LINE/POINT rasterization (drawn filled)");
+  validate();
+  currentTriangleHook(&rasterState.hook, &rasterState.hookUser);
+  drawBatch(vertexState, rasterState, b);
+}
+
+}  // namespace gl_compat

@@ -1,0 +1,112 @@
+// src/state/GLState.h — the GL state tables (GL 1.5 chapter 6, tables 6.5–6.33), named as the
+// spec names them. Only state implemented so far lives here; each group has a dirty bit.
+#pragma once
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "state/Math.h"
+
+namespace gl_compat {
+
+// Implementation limits: Mesa's values, not the spec's minima (SPEC_NOTES section 0).
+inline constexpr int kMaxModelviewDepth = 32;
+inline constexpr int kMaxProjectionDepth = 32;
+inline constexpr int kMaxTextureDepth = 10;
+inline constexpr int kMaxAttribDepth = 16;
+inline constexpr int kMaxNameDepth = 64;
+inline constexpr int kMaxListNesting = 64;
+inline constexpr int kMaxTextureUnits = 8;
+inline constexpr int kMaxClipPlanes = 6;
+inline constexpr int kMaxViewportDim = 16384;
+inline constexpr int kMaxFramebufferDim = 16384;
+
+enum DirtyBits : uint32_t {
+  kDirtyTransform = 1u << 0,  // matrices, viewport, depth range, clip planes
+  kDirtyRaster = 1u << 1,     // cull, shade model, polygon mode
+  kDirtyFragment = 1u << 2,   // depth, scissor, colour mask
+  kDirtyBuffer = 1u << 3,     // framebuffer bound or resized
+  kDirtyAll = 0xffffffffu,
+};
+
+struct MatrixStack {
+  std::vector<Mat4> stack{Mat4(1.0f)};
+  int maxDepth = 32;
+  Mat4& top() { return stack.back(); }
+  const Mat4& top() const { return stack.back(); }
+};
+
+struct PixelStoreModes {  // GL 1.5 §3.6.1 table 3.1 (and its PACK_ twin, §4.3.2)
+  GLboolean swapBytes = GL_FALSE, lsbFirst = GL_FALSE;
+  GLint rowLength = 0, imageHeight = 0, skipRows = 0, skipPixels = 0, skipImages = 0;
+  GLint alignment = 4;
+};
+
+struct CurrentValues {  // GL 1.5 §2.7, table 6.5
+  Vec4 color{1, 1, 1, 1};
+  Vec4 texCoord[kMaxTextureUnits] = {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1},
+                                     {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}};
+  float normal[3] = {0, 0, 1};
+  GLboolean edgeFlag = GL_TRUE;
+};
+
+struct GLState {
+  // Transformation (table 6.6)
+  GLenum matrixMode = GL_MODELVIEW;
+  MatrixStack modelview{{Mat4(1.0f)}, kMaxModelviewDepth};
+  MatrixStack projection{{Mat4(1.0f)}, kMaxProjectionDepth};
+  std::array<MatrixStack, kMaxTextureUnits> texture = [] {
+    std::array<MatrixStack, kMaxTextureUnits> a{};
+    for (auto& s : a) s.maxDepth = kMaxTextureDepth;
+    return a;
+  }();
+  GLuint activeTexture = 0;  // GL_TEXTURE0 + this
+  GLint viewport[4] = {0, 0, 0, 0};
+  double depthRange[2] = {0.0, 1.0};
+  Vec4 clipPlane[kMaxClipPlanes] = {};  // eye space, p * M^-1 taken when specified (§2.11)
+  uint32_t clipPlaneEnabled = 0;        // bit i = GL_CLIP_PLANEi
+  GLboolean normalize = GL_FALSE, rescaleNormal = GL_FALSE;
+
+  // Rasterization (tables 6.9–6.11)
+  GLboolean cullFaceEnabled = GL_FALSE;
+  GLenum cullFace = GL_BACK;
+  GLenum frontFace = GL_CCW;
+  GLenum polygonMode[2] = {GL_FILL, GL_FILL};  // front, back
+  GLenum shadeModel = GL_SMOOTH;
+
+  // Pixel operations (table 6.17) and framebuffer control (table 6.18)
+  GLboolean scissorTest = GL_FALSE;
+  GLint scissor[4] = {0, 0, 0, 0};
+  GLboolean depthTest = GL_FALSE;
+  GLenum depthFunc = GL_LESS;
+  GLboolean depthMask = GL_TRUE;
+  GLboolean colorMask[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+  // Enables that are correct as state alone here: with SAMPLE_BUFFERS 0 multisample state has
+  // no effect; polygon smoothing is drawn aliased, as the reference draws it.
+  GLboolean multisample = GL_TRUE, sampleAlphaToCoverage = GL_FALSE, sampleAlphaToOne = GL_FALSE,
+            sampleCoverage = GL_FALSE, pointSmooth = GL_FALSE, lineSmooth = GL_FALSE,
+            polygonSmooth = GL_FALSE;
+  float sampleCoverageValue = 1.0f;
+  GLboolean sampleCoverageInvert = GL_FALSE;
+  GLboolean dither = GL_TRUE;  // state only: Mesa's software paths never dither (SPEC_NOTES 6)
+  float clearColor[4] = {0, 0, 0, 0};
+  double clearDepth = 1.0;
+  GLint clearStencil = 0;
+  GLenum drawBuffer = GL_BACK;  // OSMesa: single-buffered, yet reads back GL_BACK (SPEC_NOTES 0)
+  GLenum readBuffer = GL_BACK;
+
+  // Pixels (table 6.20)
+  PixelStoreModes pack, unpack;
+
+  // Hints (table 6.31)
+  GLenum hintPerspective = GL_DONT_CARE, hintPointSmooth = GL_DONT_CARE,
+         hintLineSmooth = GL_DONT_CARE, hintPolygonSmooth = GL_DONT_CARE,
+         hintFog = GL_DONT_CARE, hintGenerateMipmap = GL_DONT_CARE,
+         hintTextureCompression = GL_DONT_CARE;
+
+  CurrentValues current;
+};
+
+}  // namespace gl_compat

@@ -1,0 +1,245 @@
+// src/state/api_get.cpp — glGetError, glGetString, glIsEnabled and glGet{Boolean,Integer,
+// Float,Double}v (GL 1.5 §6.1). One table of state queries feeds all four glGet* with the
+// conversions of §6.1.2.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "state/Context.h"
+#include "state/StateQueries.h"
+
+using namespace gl_compat;
+
+namespace {
+
+enum class Kind { Bool, Int, Float, Normalized };  // Normalized: [0,1]/[-1,1] values (§6.1.2)
+
+struct GetValue {
+  Kind kind = Kind::Int;
+  int n = 0;
+  double v[16] = {};
+  void set(Kind k, std::initializer_list<double> vals) {
+    kind = k;
+    n = 0;
+    for (double d : vals) v[n++] = d;
+  }
+  void matrix(const Mat4& m, bool transpose) {
+    kind = Kind::Float;
+    n = 16;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) v[transpose ? r * 4 + c : c * 4 + r] = m[c][r];
+  }
+};
+
+int colorBits(GLenum fmt, int channel) {  // channel 0..3 = R,G,B,A
+  if (fmt == 0x5 /* OSMESA_RGB_565 */) return channel == 1 ? 6 : channel == 3 ? 0 : 5;
+  if (fmt == GL_RGB || fmt == 0x4 /* OSMESA_BGR */) return channel == 3 ? 0 : 8;
+  return 8;
+}
+
+// Fills out with the value of pname; false if pname is not a state this context knows.
+bool query(Context& c, GLenum pname, GetValue& out) {
+  const GLState& s = c.st;
+  const Kind I = Kind::Int, B = Kind::Bool, F = Kind::Float, N = Kind::Normalized;
+  switch (pname) {
+    case GL_MATRIX_MODE: out.set(I, {double(s.matrixMode)}); return true;
+    case GL_MODELVIEW_MATRIX: out.matrix(s.modelview.top(), false); return true;
+    case GL_PROJECTION_MATRIX: out.matrix(s.projection.top(), false); return true;
+    case GL_TEXTURE_MATRIX: out.matrix(s.texture[s.activeTexture].top(), false); return true;
+    case GL_TRANSPOSE_MODELVIEW_MATRIX: out.matrix(s.modelview.top(), true); return true;
+    case GL_TRANSPOSE_PROJECTION_MATRIX: out.matrix(s.projection.top(), true); return true;
+    case GL_TRANSPOSE_TEXTURE_MATRIX: out.matrix(s.texture[s.activeTexture].top(), true); return true;
+    case GL_MODELVIEW_STACK_DEPTH: out.set(I, {double(s.modelview.stack.size())}); return true;
+    case GL_PROJECTION_STACK_DEPTH: out.set(I, {double(s.projection.stack.size())}); return true;
+    case GL_TEXTURE_STACK_DEPTH: out.set(I, {double(s.texture[s.activeTexture].stack.size())}); return true;
+    case GL_MAX_MODELVIEW_STACK_DEPTH: out.set(I, {kMaxModelviewDepth}); return true;
+    case GL_MAX_PROJECTION_STACK_DEPTH: out.set(I, {kMaxProjectionDepth}); return true;
+    case GL_MAX_TEXTURE_STACK_DEPTH: out.set(I, {kMaxTextureDepth}); return true;
+    case GL_MAX_ATTRIB_STACK_DEPTH: out.set(I, {kMaxAttribDepth}); return true;
+    case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: out.set(I, {kMaxAttribDepth}); return true;
+    case GL_MAX_NAME_STACK_DEPTH: out.set(I, {kMaxNameDepth}); return true;
+    case GL_MAX_LIST_NESTING: out.set(I, {kMaxListNesting}); return true;
+    case GL_MAX_TEXTURE_UNITS: out.set(I, {kMaxTextureUnits}); return true;
+    case GL_MAX_CLIP_PLANES: out.set(I, {kMaxClipPlanes}); return true;
+    case GL_MAX_VIEWPORT_DIMS: out.set(I, {kMaxViewportDim, kMaxViewportDim}); return true;
+    case GL_SUBPIXEL_BITS: out.set(I, {8}); return true;
+    case GL_ACTIVE_TEXTURE: out.set(I, {double(GL_TEXTURE0 + s.activeTexture)}); return true;
+    case GL_CLIENT_ACTIVE_TEXTURE: out.set(I, {double(GL_TEXTURE0)}); return true;
+    case GL_VIEWPORT: out.set(I, {double(s.viewport[0]), double(s.viewport[1]), double(s.viewport[2]), double(s.viewport[3])}); return true;
+    case GL_DEPTH_RANGE: out.set(N, {s.depthRange[0], s.depthRange[1]}); return true;
+    case GL_CULL_FACE_MODE: out.set(I, {double(s.cullFace)}); return true;
+    case GL_FRONT_FACE: out.set(I, {double(s.frontFace)}); return true;
+    case GL_POLYGON_MODE: out.set(I, {double(s.polygonMode[0]), double(s.polygonMode[1])}); return true;
+    case GL_SHADE_MODEL: out.set(I, {double(s.shadeModel)}); return true;
+    case GL_DEPTH_FUNC: out.set(I, {double(s.depthFunc)}); return true;
+    case GL_DEPTH_WRITEMASK: out.set(B, {double(s.depthMask)}); return true;
+    case GL_DEPTH_CLEAR_VALUE: out.set(N, {s.clearDepth}); return true;
+    case GL_COLOR_CLEAR_VALUE: out.set(N, {s.clearColor[0], s.clearColor[1], s.clearColor[2], s.clearColor[3]}); return true;
+    case GL_STENCIL_CLEAR_VALUE: out.set(I, {double(s.clearStencil)}); return true;
+    case GL_SCISSOR_BOX: out.set(I, {double(s.scissor[0]), double(s.scissor[1]), double(s.scissor[2]), double(s.scissor[3])}); return true;
+    case GL_COLOR_WRITEMASK: out.set(B, {double(s.colorMask[0]), double(s.colorMask[1]), double(s.colorMask[2]), double(s.colorMask[3])}); return true;
+    case GL_DRAW_BUFFER: out.set(I, {double(s.drawBuffer)}); return true;
+    case GL_READ_BUFFER: out.set(I, {double(s.readBuffer)}); return true;
+    case GL_DOUBLEBUFFER: out.set(B, {0}); return true;
+    case GL_STEREO: out.set(B, {0}); return true;
+    case GL_RGBA_MODE: out.set(B, {1}); return true;
+    case GL_INDEX_MODE: out.set(B, {0}); return true;
+    case GL_AUX_BUFFERS: out.set(I, {0}); return true;
+    case GL_RED_BITS: out.set(I, {double(colorBits(c.osmesaFormat, 0))}); return true;
+    case GL_GREEN_BITS: out.set(I, {double(colorBits(c.osmesaFormat, 1))}); return true;
+    case GL_BLUE_BITS: out.set(I, {double(colorBits(c.osmesaFormat, 2))}); return true;
+    case GL_ALPHA_BITS: out.set(I, {double(colorBits(c.osmesaFormat, 3))}); return true;
+    case GL_INDEX_BITS: out.set(I, {0}); return true;
+    case GL_DEPTH_BITS: out.set(I, {double(c.fb.depthBits)}); return true;
+    case GL_STENCIL_BITS: out.set(I, {double(c.fb.stencilBits)}); return true;
+    case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS:
+      out.set(I, {double(c.fb.accumBits)}); return true;
+    case GL_SAMPLE_BUFFERS: out.set(I, {0}); return true;
+    case GL_SAMPLES: out.set(I, {0}); return true;
+    case GL_SAMPLE_COVERAGE_VALUE: out.set(F, {s.sampleCoverageValue}); return true;
+    case GL_SAMPLE_COVERAGE_INVERT: out.set(B, {double(s.sampleCoverageInvert)}); return true;
+    case GL_CURRENT_COLOR: out.set(N, {s.current.color.r, s.current.color.g, s.current.color.b, s.current.color.a}); return true;
+    case GL_CURRENT_NORMAL: out.set(N, {s.current.normal[0], s.current.normal[1], s.current.normal[2]}); return true;
+    case GL_CURRENT_TEXTURE_COORDS: {
+      const Vec4& t = s.current.texCoord[s.activeTexture];
+      out.set(F, {t.x, t.y, t.z, t.w});
+      return true;
+    }
+    case GL_EDGE_FLAG: out.set(B, {double(s.current.edgeFlag)}); return true;
+    case GL_PERSPECTIVE_CORRECTION_HINT: out.set(I, {double(s.hintPerspective)}); return true;
+    case GL_POINT_SMOOTH_HINT: out.set(I, {double(s.hintPointSmooth)}); return true;
+    case GL_LINE_SMOOTH_HINT: out.set(I, {double(s.hintLineSmooth)}); return true;
+    case GL_POLYGON_SMOOTH_HINT: out.set(I, {double(s.hintPolygonSmooth)}); return true;
+    case GL_FOG_HINT: out.set(I, {double(s.hintFog)}); return true;
+    case GL_GENERATE_MIPMAP_HINT: out.set(I, {double(s.hintGenerateMipmap)}); return true;
+    case GL_TEXTURE_COMPRESSION_HINT: out.set(I, {double(s.hintTextureCompression)}); return true;
+    case GL_PACK_SWAP_BYTES: out.set(B, {double(s.pack.swapBytes)}); return true;
+    case GL_PACK_LSB_FIRST: out.set(B, {double(s.pack.lsbFirst)}); return true;
+    case GL_PACK_ROW_LENGTH: out.set(I, {double(s.pack.rowLength)}); return true;
+    case GL_PACK_SKIP_ROWS: out.set(I, {double(s.pack.skipRows)}); return true;
+    case GL_PACK_SKIP_PIXELS: out.set(I, {double(s.pack.skipPixels)}); return true;
+    case GL_PACK_ALIGNMENT: out.set(I, {double(s.pack.alignment)}); return true;
+    case GL_PACK_IMAGE_HEIGHT: out.set(I, {double(s.pack.imageHeight)}); return true;
+    case GL_PACK_SKIP_IMAGES: out.set(I, {double(s.pack.skipImages)}); return true;
+    case GL_UNPACK_SWAP_BYTES: out.set(B, {double(s.unpack.swapBytes)}); return true;
+    case GL_UNPACK_LSB_FIRST: out.set(B, {double(s.unpack.lsbFirst)}); return true;
+    case GL_UNPACK_ROW_LENGTH: out.set(I, {double(s.unpack.rowLength)}); return true;
+    case GL_UNPACK_SKIP_ROWS: out.set(I, {double(s.unpack.skipRows)}); return true;
+    case GL_UNPACK_SKIP_PIXELS: out.set(I, {double(s.unpack.skipPixels)}); return true;
+    case GL_UNPACK_ALIGNMENT: out.set(I, {double(s.unpack.alignment)}); return true;
+    case GL_UNPACK_IMAGE_HEIGHT: out.set(I, {double(s.unpack.imageHeight)}); return true;
+    case GL_UNPACK_SKIP_IMAGES: out.set(I, {double(s.unpack.skipImages)}); return true;
+    default: break;
+  }
+  // Every capability is also a query (§6.1.1).
+  if (pname >= GL_CLIP_PLANE0 && pname < GL_CLIP_PLANE0 + kMaxClipPlanes) {
+    out.set(B, {double((s.clipPlaneEnabled >> (pname - GL_CLIP_PLANE0)) & 1u)});
+    return true;
+  }
+  uint32_t dirty;
+  if (GLboolean* flag = capabilityFlag(c, pname, &dirty)) {
+    out.set(B, {double(*flag)});
+    return true;
+  }
+  return false;
+}
+
+bool fetch(GLenum pname, GetValue& v) {
+  Context* ctx = Context::current();
+  if (!ctx) return false;
+  if (ctx->insideBeginEnd()) {
+    ctx->recordError(GL_INVALID_OPERATION);
+    return false;
+  }
+  if (!query(*ctx, pname, v)) {
+    if (missingCapabilityName(pname)) {
+      v.set(Kind::Bool, {0});  // an unimplemented feature reads back as disabled
+      return true;
+    }
+    ctx->recordError(GL_INVALID_ENUM);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+extern "C" {
+
+GLAPI GLenum GLAPIENTRY glGetError(void) {
+  Context* ctx = Context::current();
+  if (!ctx) return GL_NO_ERROR;
+  if (ctx->insideBeginEnd()) {  // §2.6.3: glGetError is not allowed between Begin and End
+    ctx->recordError(GL_INVALID_OPERATION);
+    return 0;
+  }
+  const GLenum e = ctx->error;
+  ctx->error = GL_NO_ERROR;
+  return e;
+}
+
+GLAPI const GLubyte* GLAPIENTRY glGetString(GLenum name) {
+  GLC_CONTEXT_OR_RETURN(nullptr);
+  GLC_OUTSIDE_BEGIN_END(nullptr);
+  // VERSION names the highest GL version whose features all work (docs/coverage.md lists the
+  // gaps); it starts with major.minor because GLU and legacy programs parse it with strtod.
+  // EXTENSIONS lists only extensions that work.
+  switch (name) {
+    case GL_VENDOR: return reinterpret_cast<const GLubyte*>("gl_compat");
+    case GL_RENDERER:
+      return reinterpret_cast<const GLubyte*>(ctx->profile == GL_COMPAT_PROFILE_LLVMPIPE
+                                                  ? "gl_compat software rasterizer (llvmpipe profile)"
+                                                  : "gl_compat software rasterizer (exact profile)");
+    case GL_VERSION: return reinterpret_cast<const GLubyte*>("1.0 gl_compat 0.1.0");
+    case GL_EXTENSIONS: return reinterpret_cast<const GLubyte*>("GL_ARB_transpose_matrix");
+    default: ctx->recordError(GL_INVALID_ENUM); return nullptr;
+  }
+}
+
+GLAPI GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
+  GLC_CONTEXT_OR_RETURN(GL_FALSE);
+  GLC_OUTSIDE_BEGIN_END(GL_FALSE);
+  if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes)
+    return (ctx->st.clipPlaneEnabled >> (cap - GL_CLIP_PLANE0)) & 1u ? GL_TRUE : GL_FALSE;
+  uint32_t dirty;
+  if (GLboolean* flag = capabilityFlag(*ctx, cap, &dirty)) return *flag;
+  if (missingCapabilityName(cap)) return GL_FALSE;
+  ctx->recordError(GL_INVALID_ENUM);
+  return GL_FALSE;
+}
+
+GLAPI void GLAPIENTRY glGetBooleanv(GLenum pname, GLboolean* params) {
+  GetValue v;
+  if (!params || !fetch(pname, v)) return;
+  for (int i = 0; i < v.n; ++i) params[i] = v.v[i] != 0.0 ? GL_TRUE : GL_FALSE;
+}
+
+GLAPI void GLAPIENTRY glGetIntegerv(GLenum pname, GLint* params) {
+  GetValue v;
+  if (!params || !fetch(pname, v)) return;
+  for (int i = 0; i < v.n; ++i) {
+    if (v.kind == Kind::Normalized) {
+      // §6.1.2: [-1,1] maps linearly onto the full integer range.
+      const double d = std::round(((4294967295.0 * v.v[i]) - 1.0) / 2.0);
+      params[i] = GLint(std::clamp(d, -2147483648.0, 2147483647.0));
+    } else if (v.kind == Kind::Float) {
+      params[i] = GLint(std::clamp(std::round(v.v[i]), -2147483648.0, 2147483647.0));
+    } else {
+      params[i] = GLint(v.v[i]);
+    }
+  }
+}
+
+GLAPI void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat* params) {
+  GetValue v;
+  if (!params || !fetch(pname, v)) return;
+  for (int i = 0; i < v.n; ++i) params[i] = float(v.v[i]);
+}
+
+GLAPI void GLAPIENTRY glGetDoublev(GLenum pname, GLdouble* params) {
+  GetValue v;
+  if (!params || !fetch(pname, v)) return;
+  for (int i = 0; i < v.n; ++i) params[i] = v.v[i];
+}
+
+}  // extern "C"

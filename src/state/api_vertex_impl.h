@@ -1,0 +1,34 @@
+// src/state/api_vertex_impl.h — the shared bodies behind the per-type vertex-attribute entry
+// points: set the current value, and inside glBegin/glEnd emit a vertex.
+#pragma once
+#include "state/Context.h"
+
+namespace gl_compat {
+
+inline void vertex4f(float x, float y, float z, float w) {
+  Context* ctx = Context::current();
+  if (!ctx || !ctx->inBeginEnd) return;  // outside glBegin/glEnd a vertex has no effect (§2.6.3)
+  ctx->batch.pos.emplace_back(x, y, z, w);
+  ctx->batch.color.push_back(ctx->st.current.color);
+}
+inline void color4f(float r, float g, float b, float a) {
+  if (Context* ctx = Context::current()) ctx->st.current.color = Vec4(r, g, b, a);
+}
+inline void texCoord4f(int unit, float s, float t, float r, float q) {
+  if (Context* ctx = Context::current()) ctx->st.current.texCoord[unit] = Vec4(s, t, r, q);
+}
+inline void normal3f(float x, float y, float z) {
+  if (Context* ctx = Context::current()) {
+    ctx->st.current.normal[0] = x;
+    ctx->st.current.normal[1] = y;
+    ctx->st.current.normal[2] = z;
+  }
+}
+inline void edgeFlag(GLboolean f) {
+  if (Context* ctx = Context::current()) ctx->st.current.edgeFlag = f ? GL_TRUE : GL_FALSE;
+}
+// glRect (§2.9): glBegin(GL_POLYGON) with (x1,y1) (x2,y1) (x2,y2) (x1,y2); an error inside
+// glBegin/glEnd.
+void rect4f(float x1, float y1, float x2, float y2);
+
+}  // namespace gl_compat

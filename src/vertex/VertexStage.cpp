@@ -1,0 +1,203 @@
+// src/vertex/VertexStage.cpp — transform, clip, divide, viewport and assembly (GL 1.5
+// §2.10–2.13, SPEC_NOTES 5.5–5.7).
+#include "vertex/VertexStage.h"
+
+#include <cmath>
+
+#include "raster/Numeric.h"
+
+namespace gl_compat {
+namespace {
+
+constexpr int kFrustumPlanes = 6;
+constexpr int kMaxPlanes = kFrustumPlanes + 6;
+// Clipping keeps at most one extra vertex per plane.
+constexpr int kMaxPolyVerts = 3 + kMaxPlanes;
+
+struct ClipVertex {
+  Vec4 clip;
+  float dist[kMaxPlanes];
+  float color[4];
+};
+
+// Clip distances in the reference's plane order (the draw module's bit order): x <= w,
+// x >= -w, y <= w, y >= -w, z >= -w, z <= w, then user planes (SPEC_NOTES 5.7).
+inline void frustumDistances(const Vec4& c, float* d) {
+  d[0] = c.w - c.x;
+  d[1] = c.w + c.x;
+  d[2] = c.w - c.y;
+  d[3] = c.w + c.y;
+  d[4] = c.w + c.z;
+  d[5] = c.w - c.z;
+}
+
+struct Assembler {
+  const VertexState& vs;
+  const RasterState& rs;
+  std::vector<ClipVertex> verts;
+  std::vector<uint32_t> outMask;  // bit p: outside plane p; bit 31: non-finite
+  int numPlanes;
+  bool anyClipped = false;  // some vertex lies outside a clip plane (or is not finite)
+
+  Assembler(const VertexState& v, const RasterState& r) : vs(v), rs(r), numPlanes(kFrustumPlanes + v.numUserPlanes) {}
+
+  void load(const VertexBatch& b) {
+    const size_t n = b.pos.size();
+    verts.resize(n);
+    outMask.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      ClipVertex& cv = verts[i];
+      cv.clip = transform(vs.mvp, b.pos[i]);
+      frustumDistances(cv.clip, cv.dist);
+      if (vs.numUserPlanes) {
+        const Vec4 eye = transform(vs.modelview, b.pos[i]);
+        for (int p = 0; p < vs.numUserPlanes; ++p) {
+          const Vec4& pl = vs.userPlane[p];
+          cv.dist[kFrustumPlanes + p] = pl.x * eye.x + pl.y * eye.y + pl.z * eye.z + pl.w * eye.w;
+        }
+      }
+      // Colours are clamped to [0,1] per vertex (GL 1.5 §2.14.6, lighting off).
+      for (int c = 0; c < 4; ++c) cv.color[c] = clamp01(b.color[i][c]);
+      uint32_t m = 0;
+      for (int p = 0; p < numPlanes; ++p)
+        if (cv.dist[p] < 0.0f) m |= 1u << p;
+      if (!(std::isfinite(cv.clip.x) && std::isfinite(cv.clip.y) && std::isfinite(cv.clip.z) &&
+            std::isfinite(cv.clip.w)))
+        m |= 1u << 31;
+      outMask[i] = m;
+      anyClipped |= m != 0;
+    }
+  }
+
+  WinVertex toWindow(const ClipVertex& c) const {
+    WinVertex w;
+    const float oow = 1.0f / c.clip.w;
+    w.x = c.clip.x * oow * vs.vpScale[0] + vs.vpOffset[0];
+    w.y = c.clip.y * oow * vs.vpScale[1] + vs.vpOffset[1];
+    w.z = c.clip.z * oow * vs.vpScale[2] + vs.vpOffset[2];
+    w.oow = oow;
+    for (int k = 0; k < 4; ++k) w.color[k] = c.color[k];
+    return w;
+  }
+
+  // One triangle of the batch; prov is the provoking vertex (flat shading, §2.13.7).
+  void triangle(size_t i0, size_t i1, size_t i2, size_t prov) {
+    ++rs.stats->trianglesIn;
+    const uint32_t m0 = outMask[i0], m1 = outMask[i1], m2 = outMask[i2];
+    // NaN or Inf anywhere: discarded, as the reference discards it.
+    if ((m0 | m1 | m2) & (1u << 31)) {
+      ++rs.stats->trianglesDegenerate;
+      return;
+    }
+    const float* flat = verts[prov].color;
+    if ((m0 | m1 | m2) == 0) {
+      const WinVertex a = toWindow(verts[i0]), b = toWindow(verts[i1]), c = toWindow(verts[i2]);
+      rasterTriangle(rs, a, b, c, flat);
+      return;
+    }
+    if (m0 & m1 & m2) return;  // wholly outside one plane
+    ++rs.stats->trianglesClipped;
+    clipAndDraw(verts[i0], verts[i1], verts[i2], m0 | m1 | m2, flat);
+  }
+
+  // Sutherland–Hodgman, one plane at a time in the reference's order. A new vertex lies at
+  // t = d_out / (d_out - d_in) from the outside vertex; position and every attribute are
+  // lerped linearly in clip space with that t (SPEC_NOTES 5.7).
+  void clipAndDraw(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, uint32_t planes,
+                   const float* flat) {
+    ClipVertex bufA[kMaxPolyVerts], bufB[kMaxPolyVerts];
+    ClipVertex* in = bufA;
+    ClipVertex* out = bufB;
+    in[0] = a;
+    in[1] = b;
+    in[2] = c;
+    int n = 3;
+    for (int p = 0; p < numPlanes && n >= 3; ++p) {
+      if (!(planes & (1u << p))) continue;
+      int m = 0;
+      for (int i = 0; i < n; ++i) {  // edge prev -> cur, starting at in[0] -> in[1]
+        const ClipVertex& prev = in[i];
+        const ClipVertex& cur = in[(i + 1) % n];
+        const float dc = cur.dist[p], dp = prev.dist[p];
+        if (!(dp < 0.0f)) out[m++] = prev;
+        if ((dc < 0.0f) != (dp < 0.0f)) {
+          if (dc < 0.0f) lerp(out[m++], dc / (dc - dp), cur, prev);   // going out
+          else lerp(out[m++], dp / (dp - dc), prev, cur);             // coming back in
+        }
+      }
+      std::swap(in, out);
+      n = m;
+    }
+    if (n < 3) return;
+    WinVertex w[kMaxPolyVerts];
+    for (int i = 0; i < n; ++i) w[i] = toWindow(in[i]);
+    // The clipped polygon is drawn as a fan (v[i-1], v[i], v[0]).
+    for (int i = 2; i < n; ++i) rasterTriangle(rs, w[i - 1], w[i], w[0], flat);
+  }
+
+  static void lerp(ClipVertex& dst, float t, const ClipVertex& out, const ClipVertex& in) {
+    dst.clip = Vec4(out.clip.x + t * (in.clip.x - out.clip.x), out.clip.y + t * (in.clip.y - out.clip.y),
+                    out.clip.z + t * (in.clip.z - out.clip.z), out.clip.w + t * (in.clip.w - out.clip.w));
+    for (int p = 0; p < kMaxPlanes; ++p) dst.dist[p] = out.dist[p] + t * (in.dist[p] - out.dist[p]);
+    for (int k = 0; k < 4; ++k) dst.color[k] = out.color[k] + t * (in.color[k] - out.color[k]);
+  }
+};
+
+}  // namespace
+
+void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch) {
+  const size_t n = batch.pos.size();
+  Assembler as(vs, rs);
+  ++rs.stats->draws;
+  switch (batch.mode) {
+    case GL_TRIANGLES:
+      as.load(batch);
+      for (size_t i = 0; i + 2 < n; i += 3) as.triangle(i, i + 1, i + 2, i + 2);
+      break;
+    case GL_TRIANGLE_STRIP:
+      as.load(batch);
+      // Odd triangles swap their first two vertices to keep the winding; the last vertex
+      // stays last, and is the provoking one.
+      for (size_t i = 0; i + 2 < n; ++i) {
+        if (i & 1) as.triangle(i + 1, i, i + 2, i + 2);
+        else as.triangle(i, i + 1, i + 2, i + 2);
+      }
+      break;
+    case GL_TRIANGLE_FAN:
+      as.load(batch);
+      for (size_t i = 1; i + 1 < n; ++i) as.triangle(0, i, i + 1, i + 1);
+      break;
+    case GL_QUADS:
+      as.load(batch);
+      // llvmpipe (Mesa 22.3.6) splits along v0–v2 when it draws the quads itself; when any
+      // vertex of the draw needs clipping, the draw module's pipeline splits every quad of
+      // that draw along v1–v3 (measured; SPEC_NOTES 0). The last vertex provokes either way.
+      for (size_t i = 0; i + 3 < n; i += 4) {
+        if (as.anyClipped) {
+          as.triangle(i, i + 1, i + 3, i + 3);
+          as.triangle(i + 1, i + 2, i + 3, i + 3);
+        } else {
+          as.triangle(i, i + 1, i + 2, i + 3);
+          as.triangle(i, i + 2, i + 3, i + 3);
+        }
+      }
+      break;
+    case GL_QUAD_STRIP:
+      as.load(batch);
+      // Quad (v0, v1, v3, v2), split along v0–v3; the last vertex (v3) provokes.
+      for (size_t i = 0; i + 3 < n; i += 2) {
+        as.triangle(i, i + 1, i + 3, i + 3);
+        as.triangle(i, i + 3, i + 2, i + 3);
+      }
+      break;
+    case GL_POLYGON:
+      as.load(batch);
+      // A fan around v0; the first vertex provokes (gallium, SPEC_NOTES 5.5).
+      for (size_t i = 1; i + 1 < n; ++i) as.triangle(i, i + 1, 0, 0);
+      break;
+    default:
+      break;  // points and lines: the caller reports them (not rasterized yet)
+  }
+}
+
+}  // namespace gl_compat

@@ -1,0 +1,35 @@
+// src/vertex/VertexStage.h — per-vertex work: transform, user clip distances, clipping
+// against the view volume, division, viewport, and primitive assembly into triangles.
+// Receives a validated VertexState and the batch; hands triangles to the rasterizer.
+#pragma once
+#include <GL/gl.h>
+
+#include <vector>
+
+#include "raster/Raster.h"
+#include "state/Math.h"
+
+namespace gl_compat {
+
+struct VertexBatch {
+  GLenum mode = GL_TRIANGLES;
+  std::vector<Vec4> pos;    // object space
+  std::vector<Vec4> color;  // current colour at each glVertex
+  void clear() {
+    pos.clear();
+    color.clear();
+  }
+};
+
+struct VertexState {
+  Mat4 mvp{1.0f};        // projection * modelview, multiplied in float as the reference does
+  Mat4 modelview{1.0f};  // for eye coordinates (user clip planes)
+  Vec4 userPlane[6]{};   // eye space, enabled planes only
+  int numUserPlanes = 0;
+  float vpScale[3] = {1, 1, 1}, vpOffset[3] = {0, 0, 0};  // window = ndc * scale + offset
+  bool flat = false;
+};
+
+void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch);
+
+}  // namespace gl_compat

@@ -1,0 +1,11 @@
+# Unit tests: GoogleTest, fast, need no reference.
+find_package(GTest REQUIRED)
+file(GLOB GL_COMPAT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+if(GL_COMPAT_UNIT_TESTS)
+  add_executable(gl_compat_tests ${GL_COMPAT_UNIT_TESTS})
+  target_link_libraries(gl_compat_tests PRIVATE gl_compat_static GTest::gtest_main Threads::Threads)
+  target_include_directories(gl_compat_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(gl_compat_tests PRIVATE ${GL_COMPAT_WARNINGS})
+  include(GoogleTest)
+  gtest_discover_tests(gl_compat_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()
