@@ -79,8 +79,7 @@ void record(const char* key, double value) {
     return;
   }
   // Keys become "KEY=VALUE" fields of cases.tsv: keep them to one visible token.
-  std::string k = key ? key : "";
-  if (k.empty()) k = "_";
+  std::string k((key && *key) ? key : "_");
   for (char& ch : k)
     if (ch == '=' || ch == '\t' || ch == '\n' || ch == ' ') ch = '_';
   for (const auto& kv : *g_recording)

@@ -249,10 +249,11 @@ int main(int argc, char** argv) {
 
   // All sides at once: they are separate processes writing separate directories.
   {
-    std::vector<std::thread> threads;
-    threads.emplace_back([&] { runSide(ours, opt.only, opt.timeout); });
-    threads.emplace_back([&] { runSide(ref, opt.only, opt.timeout); });
-    for (auto& s : opinions) threads.emplace_back([&s, &opt] { runSide(s, opt.only, opt.timeout); });
+    std::vector<SideRun*> sides{&ours, &ref};
+    for (auto& s : opinions) sides.push_back(&s);
+    std::vector<std::thread> threads(sides.size());
+    for (size_t i = 0; i < sides.size(); ++i)
+      threads[i] = std::thread([s = sides[i], &opt] { runSide(*s, opt.only, opt.timeout); });
     for (auto& t : threads) t.join();
   }
   run.ours = &ours;
@@ -287,9 +288,9 @@ int main(int argc, char** argv) {
   {
     std::atomic<size_t> next{0};
     const unsigned nThreads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> workers;
-    for (unsigned t = 0; t < nThreads; ++t)
-      workers.emplace_back([&] {
+    std::vector<std::thread> workers(nThreads);
+    for (auto& w : workers)
+      w = std::thread([&] {
         for (size_t i; (i = next++) < results.size();) evaluateCase(results[i], opt, ours, ref, opinions, man);
       });
     for (auto& w : workers) w.join();
