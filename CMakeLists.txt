@@ -32,6 +32,7 @@ include(GNUInstallDirs)
 
 add_subdirectory(src)
 add_subdirectory(apps)
+include(cmake/Install.cmake OPTIONAL)  # install rules, CMake package, pkg-config file
 if(GL_COMPAT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

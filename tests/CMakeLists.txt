@@ -9,3 +9,6 @@ if(GL_COMPAT_UNIT_TESTS)
   include(GoogleTest)
   gtest_discover_tests(gl_compat_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endif()
+
+# The public headers compile as C99 and C++20, with and without GL_GLEXT_PROTOTYPES.
+include(${CMAKE_CURRENT_SOURCE_DIR}/headers/HeadersCompile.cmake)
