@@ -7,6 +7,13 @@
 //               [--ours-env K=V]... [--ref-env K=V]... [--opinion NAME:K=V[,K=V]]...
 //               [--only NAME[,NAME]]... [--timeout SECONDS_PER_CASE]
 //
+// Writes DIR/ours, DIR/ref, DIR/<opinion>/ (each program's raw output, cases.tsv, info.txt and
+// log.txt), DIR/png/NAME_{ours,ref,diff}.png and NAME_<opinion>{,_diff}.png (top-down),
+// DIR/report.html and DIR/summary.json. Statuses: pass, fail, xfail (listed and missing the bar),
+// xpass (listed and meeting it: counted as passed, reported so the list can be pruned), crash
+// (either program died or hung in the case), missing (a side lacks it). "failed" counts fail,
+// crash and missing, listed or not. The --timeout bounds each case, not the run.
+//
 // Exit status: 0 when every case not expected to fail meets the bar; 1 when one misses it, when
 // either program crashes, or when a case is missing on one side; 2 for bad usage or manifests.
 #include <algorithm>
