@@ -70,101 +70,145 @@ inline bool depthPasses(DepthFunc f, uint32_t frag, uint32_t stored) {
   }
 }
 
+// Counters kept in registers while a triangle rasterizes, added to the context's at the end.
+struct LocalStats {
+  uint64_t quads = 0, fragments = 0, written = 0, depthTests = 0, perspectiveQuads = 0;
+};
+
+constexpr uint8_t kLaneCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+
+// Round half to even for v in [0, 2^24], branch-free so that the four lanes vectorize: below
+// 2^23, adding and subtracting 2^23 rounds in the FPU's default mode; from 2^23 on every float
+// is already an integer.
+inline uint32_t roundEvenNonNeg(float v) {
+  const float r = v < 8388608.0f ? (v + 8388608.0f) - 8388608.0f : v;
+  return uint32_t(int32_t(r));
+}
+inline float clamp01f(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
 // One 2x2 quad: lanes 0..3 are (x,y), (x+1,y), (x,y+1), (x+1,y+1). The stages run in the
-// order of GL 1.5 chapters 3.8–4.1; a stage the key turns off compiles away.
+// order of GL 1.5 chapters 3.8–4.1; a stage the key turns off compiles away. Each stage works
+// on all four lanes at once (the loops vectorize) and masks the result with `live`.
 template <class K>
 inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int qy, unsigned live,
-                      GLCompatStats& st) {
-  ++st.quadsShaded;
-  st.fragmentsShaded += unsigned(__builtin_popcount(live));
-  const int W = fb.width;
+                      LocalStats& st) {
+  ++st.quads;
+  st.fragments += kLaneCount[live];
+  const size_t W = size_t(fb.width);
+  const size_t row0 = size_t(qy) * W + size_t(qx), row1 = row0 + W;
+  const size_t idx[4] = {row0, row0 + 1, row1, row1 + 1};
+  const float fx[4] = {float(qx), float(qx + 1), float(qx), float(qx + 1)};
+  const float fy[4] = {float(qy), float(qy), float(qy + 1), float(qy + 1)};
 
   // Depth test (§4.1.5). z is linear in window space; stored with rounding (SPEC_NOTES 5.3).
   if (key.depthFunc() != DepthFunc::Off) {
     ++st.depthTests;
     const float zmax = key.depth16() ? 65535.0f : 16777215.0f;
+    uint32_t zi[4], stored[4];
     for (int i = 0; i < 4; ++i) {
-      if (!(live & (1u << i))) continue;
-      const int px = qx + (i & 1), py = qy + (i >> 1);
-      float z = s.z.at(px, py);
-      z = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
-      const uint32_t zi = uint32_t(roundEven(z * zmax));
-      const size_t idx = size_t(py) * size_t(W) + size_t(px);
-      const uint32_t stored = key.depth16() ? fb.depth16[idx] : fb.depth32[idx];
-      if (!depthPasses(key.depthFunc(), zi, stored)) {
-        live &= ~(1u << i);
-        continue;
-      }
-      if (key.depthWrite()) {
-        if (key.depth16()) fb.depth16[idx] = uint16_t(zi);
-        else fb.depth32[idx] = zi;
+      const float z = s.z.c + s.z.dx * fx[i] + s.z.dy * fy[i];
+      zi[i] = roundEvenNonNeg(clamp01f(z) * zmax);
+    }
+    for (int i = 0; i < 4; ++i) stored[i] = key.depth16() ? fb.depth16[idx[i]] : fb.depth32[idx[i]];
+    unsigned pass = 0;
+    for (int i = 0; i < 4; ++i) pass |= depthPasses(key.depthFunc(), zi[i], stored[i]) ? 1u << i : 0u;
+    live &= pass;
+    if (!live) return;
+    if (key.depthWrite()) {
+      for (int i = 0; i < 4; ++i) {
+        if (!(live & (1u << i))) continue;
+        if (key.depth16()) fb.depth16[idx[i]] = uint16_t(zi[i]);
+        else fb.depth32[idx[i]] = zi[i];
       }
     }
-    if (!live) return;
   }
 
   if (key.colorWrite() == 0) return;
 
   // Colour: flat, or interpolated (perspective-correct through 1/w, SPEC_NOTES 5.2).
-  float rgba[4][4];
-  for (int i = 0; i < 4; ++i) {
-    const int px = qx + (i & 1), py = qy + (i >> 1);
-    if (!key.smooth()) {
-      for (int c = 0; c < 4; ++c) rgba[i][c] = s.flat[c];
-    } else if (key.perspective()) {
-      const float w = 1.0f / s.oow.at(px, py);
-      for (int c = 0; c < 4; ++c) rgba[i][c] = s.col[c].at(px, py) * w;
-    } else {
-      for (int c = 0; c < 4; ++c) rgba[i][c] = s.col[c].at(px, py);
-    }
+  float rgba[4][4];  // [channel][lane]
+  if (!key.smooth()) {
+    for (int c = 0; c < 4; ++c)
+      for (int i = 0; i < 4; ++i) rgba[c][i] = s.flat[c];
+  } else if (key.perspective()) {
+    ++st.perspectiveQuads;
+    float w[4];
+    for (int i = 0; i < 4; ++i) w[i] = 1.0f / (s.oow.c + s.oow.dx * fx[i] + s.oow.dy * fy[i]);
+    for (int c = 0; c < 4; ++c)
+      for (int i = 0; i < 4; ++i) rgba[c][i] = (s.col[c].c + s.col[c].dx * fx[i] + s.col[c].dy * fy[i]) * w[i];
+  } else {
+    for (int c = 0; c < 4; ++c)
+      for (int i = 0; i < 4; ++i) rgba[c][i] = s.col[c].c + s.col[c].dx * fx[i] + s.col[c].dy * fy[i];
   }
-  if (key.smooth() && key.perspective()) ++st.perspectiveQuads;
 
-  // Colour mask and write (§4.2.2).
+  // To unorm8 (round half to even of v*255, SPEC_NOTES 0), colour mask and write (§4.2.2).
+  uint32_t px[4];
+  for (int i = 0; i < 4; ++i)
+    px[i] = roundEvenNonNeg(clamp01f(rgba[0][i]) * 255.0f) | roundEvenNonNeg(clamp01f(rgba[1][i]) * 255.0f) << 8 |
+            roundEvenNonNeg(clamp01f(rgba[2][i]) * 255.0f) << 16 | roundEvenNonNeg(clamp01f(rgba[3][i]) * 255.0f) << 24;
+  // Byte c of a pixel word is channel c in memory order (little-endian hosts).
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "colour words assume little-endian");
+  const uint32_t cw = key.colorWrite();
+  const uint32_t writeMask = (cw & 1 ? 0xffu : 0u) | (cw & 2 ? 0xff00u : 0u) | (cw & 4 ? 0xff0000u : 0u) |
+                             (cw & 8 ? 0xff000000u : 0u);
+  uint32_t* color = fb.color.data();
   for (int i = 0; i < 4; ++i) {
     if (!(live & (1u << i))) continue;
-    const int px = qx + (i & 1), py = qy + (i >> 1);
-    uint8_t out[4] = {toUnorm8(rgba[i][0]), toUnorm8(rgba[i][1]), toUnorm8(rgba[i][2]),
-                      toUnorm8(rgba[i][3])};
-    uint32_t* dst = fb.color.data() + size_t(py) * size_t(W) + size_t(px);
-    if (key.colorWrite() == 0xF) {
-      std::memcpy(dst, out, 4);
-    } else {
-      uint8_t cur[4];
-      std::memcpy(cur, dst, 4);
-      for (int c = 0; c < 4; ++c)
-        if (key.colorWrite() & (1u << c)) cur[c] = out[c];
-      std::memcpy(dst, cur, 4);
-    }
-    ++st.fragmentsWritten;
+    if (writeMask == 0xffffffffu) color[idx[i]] = px[i];
+    else color[idx[i]] = (color[idx[i]] & ~writeMask) | (px[i] & writeMask);
   }
+  st.written += kLaneCount[live];
 }
+
+// Blocks of 8x8 pixels are classified against the three edges first: wholly outside one edge
+// (skipped), wholly inside all three (quads need no edge test), or partial.
+constexpr int kBlock = 8;
 
 template <class K>
 void rasterCore(const K& key, const Setup& s, const RasterState& rs) {
-  GLCompatStats& st = *rs.stats;
+  LocalStats st;
   Framebuffer& fb = *rs.fb;
   const int qx0 = s.x0 & ~1, qy0 = s.y0 & ~1;
-  for (int qy = qy0; qy < s.y1; qy += 2) {
-    // Lanes outside the candidate rectangle (the quad grid is aligned to even pixels).
-    unsigned rowMask = 0xF;
-    if (qy < s.y0) rowMask &= 0xC;
-    if (qy + 1 >= s.y1) rowMask &= 0x3;
-    int64_t e[3];
-    for (int k = 0; k < 3; ++k) e[k] = s.A[k] * qx0 + s.B[k] * qy + s.C[k];
-    for (int qx = qx0; qx < s.x1; qx += 2) {
-      unsigned m = rowMask;
-      if (qx < s.x0) m &= 0xA;
-      if (qx + 1 >= s.x1) m &= 0x5;
+  for (int by = s.y0 & ~(kBlock - 1); by < s.y1; by += kBlock) {
+    for (int bx = s.x0 & ~(kBlock - 1); bx < s.x1; bx += kBlock) {
+      bool full = true, empty = false;
       for (int k = 0; k < 3; ++k) {
-        const int64_t a = s.A[k], b = s.B[k], v = e[k];
-        m &= (v >= 0 ? 1u : 0u) | (v + a >= 0 ? 2u : 0u) | (v + b >= 0 ? 4u : 0u) |
-             (v + a + b >= 0 ? 8u : 0u);
-        e[k] = v + 2 * a;
+        const int64_t e = s.A[k] * bx + s.B[k] * by + s.C[k];
+        const int64_t ax = s.A[k] * (kBlock - 1), by7 = s.B[k] * (kBlock - 1);
+        const int64_t lo = e + std::min<int64_t>(0, ax) + std::min<int64_t>(0, by7);
+        const int64_t hi = e + std::max<int64_t>(0, ax) + std::max<int64_t>(0, by7);
+        if (hi < 0) empty = true;
+        if (lo < 0) full = false;
       }
-      if (m) shadeQuad(key, s, fb, qx, qy, m, st);
+      if (empty) continue;
+      const int yEnd = std::min(by + kBlock, s.y1), xEnd = std::min(bx + kBlock, s.x1);
+      for (int qy = std::max(by, qy0); qy < yEnd; qy += 2) {
+        // Lanes outside the candidate rectangle (the quad grid is aligned to even pixels).
+        unsigned rowMask = 0xF;
+        if (qy < s.y0) rowMask &= 0xC;
+        if (qy + 1 >= s.y1) rowMask &= 0x3;
+        for (int qx = std::max(bx, qx0); qx < xEnd; qx += 2) {
+          unsigned m = rowMask;
+          if (qx < s.x0) m &= 0xA;
+          if (qx + 1 >= s.x1) m &= 0x5;
+          if (!full) {
+            for (int k = 0; k < 3; ++k) {
+              const int64_t a = s.A[k], b = s.B[k], v = a * qx + b * qy + s.C[k];
+              m &= (v >= 0 ? 1u : 0u) | (v + a >= 0 ? 2u : 0u) | (v + b >= 0 ? 4u : 0u) |
+                   (v + a + b >= 0 ? 8u : 0u);
+            }
+          }
+          if (m) shadeQuad(key, s, fb, qx, qy, m, st);
+        }
+      }
     }
   }
+  GLCompatStats& out = *rs.stats;
+  out.quadsShaded += st.quads;
+  out.fragmentsShaded += st.fragments;
+  out.fragmentsWritten += st.written;
+  out.depthTests += st.depthTests;
+  out.perspectiveQuads += st.perspectiveQuads;
 }
 
 using CoreFn = void (*)(const Setup&, const RasterState&, const RasterKey&);

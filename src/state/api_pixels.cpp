@@ -41,6 +41,48 @@ bool knownType(GLenum t) {
   }
 }
 
+
+int componentBytes(GLenum type) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE: case GL_BYTE: return 1;
+    case GL_UNSIGNED_SHORT: case GL_SHORT: return 2;
+    case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: return 4;
+    default: return 0;  // packed types: not yet
+  }
+}
+
+// A unorm8 colour component into the pack type (§4.3.2, table 4.7). The unsigned widenings
+// replicate bits, which equals rounding c/255 * (2^b - 1); the signed ones halve.
+void storeColor(uint8_t* dst, GLenum type, uint8_t c) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE: *dst = c; break;
+    case GL_BYTE: *dst = uint8_t(c >> 1); break;
+    case GL_UNSIGNED_SHORT: { const uint16_t v = uint16_t(c * 257u); std::memcpy(dst, &v, 2); break; }
+    case GL_SHORT: { const int16_t v = int16_t((c * 257u) >> 1); std::memcpy(dst, &v, 2); break; }
+    case GL_UNSIGNED_INT: { const uint32_t v = c * 0x01010101u; std::memcpy(dst, &v, 4); break; }
+    case GL_INT: { const int32_t v = int32_t((c * 0x01010101u) >> 1); std::memcpy(dst, &v, 4); break; }
+    case GL_FLOAT: { const float v = float(c) / 255.0f; std::memcpy(dst, &v, 4); break; }
+    default: break;
+  }
+}
+
+// A depth value of `bits` bits into the pack type. Unsigned widenings replicate the high bits
+// into the low ones (z24 0x600000 reads 0x60000060 as UNSIGNED_INT, as on the reference).
+void storeDepth(uint8_t* dst, GLenum type, uint32_t z, int bits) {
+  const uint32_t z32 = bits == 16 ? z * 0x10001u : (z << 8) | (z >> 16);
+  const double f = double(z) / double(bits == 16 ? 0xffff : 0xffffff);
+  switch (type) {
+    case GL_UNSIGNED_BYTE: *dst = uint8_t(z32 >> 24); break;
+    case GL_UNSIGNED_SHORT: { const uint16_t v = uint16_t(z32 >> 16); std::memcpy(dst, &v, 2); break; }
+    case GL_UNSIGNED_INT: std::memcpy(dst, &z32, 4); break;
+    case GL_BYTE: *dst = uint8_t(z32 >> 25); break;
+    case GL_SHORT: { const int16_t v = int16_t(z32 >> 17); std::memcpy(dst, &v, 2); break; }
+    case GL_INT: { const int32_t v = int32_t(z32 >> 1); std::memcpy(dst, &v, 4); break; }
+    case GL_FLOAT: { const float v = float(f); std::memcpy(dst, &v, 4); break; }
+    default: break;
+  }
+}
+
 }  // namespace
 
 extern "C" {
@@ -104,13 +146,13 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   if (format == GL_DEPTH_COMPONENT && !fb.depthBits) return ctx->recordError(GL_INVALID_OPERATION);
   if (format == GL_STENCIL_INDEX && !fb.stencilBits) return ctx->recordError(GL_INVALID_OPERATION);
   if (type == GL_BITMAP) return ctx->recordError(GL_INVALID_ENUM);
-  if (format == GL_STENCIL_INDEX || (type != GL_UNSIGNED_BYTE && type != GL_FLOAT)) {
-    reportMissingOnce("glReadPixels with this format/type (only colour and depth as UNSIGNED_BYTE/FLOAT)");
+  const int csize = componentBytes(type);
+  if (format == GL_STENCIL_INDEX || !csize) {
+    reportMissingOnce("glReadPixels of stencil or into packed types");
     return ctx->recordError(GL_INVALID_OPERATION);
   }
   if (!pixels) return;
   const PixelStoreModes& p = ctx->st.pack;
-  const int csize = type == GL_FLOAT ? 4 : 1;
   const size_t rowBytes = packRowBytes(p, width, n, csize);
   uint8_t* base = static_cast<uint8_t*>(pixels) + size_t(p.skipRows) * rowBytes +
                   size_t(p.skipPixels) * size_t(n) * size_t(csize);
@@ -120,36 +162,31 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   for (int yy = ya; yy < yb; ++yy) {
     uint8_t* row = base + size_t(yy - y) * rowBytes;
     for (int xx = xa; xx < xb; ++xx) {
-      float v[4];
       const size_t idx = size_t(yy) * size_t(fb.width) + size_t(xx);
-      int count = n;
-      if (format == GL_DEPTH_COMPONENT) {
-        const uint32_t z = fb.depthBits == 16 ? fb.depth16[idx] : fb.depth32[idx];
-        v[0] = float(double(z) / double(fb.depthMax()));
-      } else {
-        uint8_t c[4];
-        std::memcpy(c, &fb.color[idx], 4);
-        const float r = c[0] / 255.0f, g = c[1] / 255.0f, b = c[2] / 255.0f, a = c[3] / 255.0f;
-        switch (format) {
-          case GL_RGBA: v[0] = r; v[1] = g; v[2] = b; v[3] = a; break;
-          case GL_BGRA: v[0] = b; v[1] = g; v[2] = r; v[3] = a; break;
-          case GL_RGB: v[0] = r; v[1] = g; v[2] = b; break;
-          case GL_BGR: v[0] = b; v[1] = g; v[2] = r; break;
-          case GL_RED: v[0] = r; break;
-          case GL_GREEN: v[0] = g; break;
-          case GL_BLUE: v[0] = b; break;
-          case GL_ALPHA: v[0] = a; break;
-          // Luminance reads R+G+B, clamped, as the reference does (SPEC_NOTES 0, §4.3.2).
-          case GL_LUMINANCE: v[0] = std::min(1.0f, r + g + b); break;
-          case GL_LUMINANCE_ALPHA: v[0] = std::min(1.0f, r + g + b); v[1] = a; break;
-          default: count = 0; break;
-        }
-      }
       uint8_t* dst = row + size_t(xx - x) * size_t(n) * size_t(csize);
-      for (int k = 0; k < count; ++k) {
-        if (type == GL_FLOAT) std::memcpy(dst + 4 * k, &v[k], 4);
-        else dst[k] = toUnorm8(v[k]);
+      if (format == GL_DEPTH_COMPONENT) {
+        storeDepth(dst, type, fb.depthBits == 16 ? fb.depth16[idx] : fb.depth32[idx], fb.depthBits);
+        continue;
       }
+      uint8_t c[4];
+      std::memcpy(c, &fb.color[idx], 4);
+      const uint8_t r = c[0], g = c[1], b = c[2], a = c[3];
+      uint8_t v[4];
+      switch (format) {
+        case GL_RGBA: v[0] = r; v[1] = g; v[2] = b; v[3] = a; break;
+        case GL_BGRA: v[0] = b; v[1] = g; v[2] = r; v[3] = a; break;
+        case GL_RGB: v[0] = r; v[1] = g; v[2] = b; break;
+        case GL_BGR: v[0] = b; v[1] = g; v[2] = r; break;
+        case GL_RED: v[0] = r; break;
+        case GL_GREEN: v[0] = g; break;
+        case GL_BLUE: v[0] = b; break;
+        case GL_ALPHA: v[0] = a; break;
+        // Luminance reads R+G+B, clamped, as the reference does (SPEC_NOTES 0, §4.3.2).
+        case GL_LUMINANCE: v[0] = uint8_t(std::min(255, r + g + b)); break;
+        case GL_LUMINANCE_ALPHA: v[0] = uint8_t(std::min(255, r + g + b)); v[1] = a; break;
+        default: break;
+      }
+      for (int k = 0; k < n; ++k) storeColor(dst + k * csize, type, v[k]);
     }
   }
 }
