@@ -28,6 +28,7 @@
 #endif
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -104,7 +105,6 @@ namespace {
 struct EdgeMask {
   int w = 0, h = 0;
   std::vector<unsigned char> bits;
-  unsigned long long triangles = 0;
 };
 
 constexpr double kEdgeEps = 1.0 / 256.0;
@@ -140,7 +140,9 @@ void markSegment(EdgeMask& m, double ax, double ay, double bx, double by) {
       double t = len2 > 0.0 ? ((px - ax) * dx + (yc - ay) * dy) / len2 : 0.0;
       t = std::clamp(t, 0.0, 1.0);
       const double ex = px - (ax + t * dx), ey = yc - (ay + t * dy);
-      if (ex * ex + ey * ey <= eps2) m.bits[size_t(j) * m.w + i] = 1;
+      // Relaxed atomic stores: the library may call the hook from several raster threads.
+      if (ex * ex + ey * ey <= eps2)
+        std::atomic_ref<unsigned char>(m.bits[size_t(j) * m.w + i]).store(1, std::memory_order_relaxed);
     }
   }
 }
@@ -148,7 +150,6 @@ void markSegment(EdgeMask& m, double ax, double ay, double bx, double by) {
 void onTriangle(void* user, const double xy[6]) {
   auto* m = static_cast<EdgeMask*>(user);
   if (!m || m->bits.empty()) return;
-  ++m->triangles;
   bool onGrid = true;
   for (int k = 0; k < 6; ++k) {
     if (!std::isfinite(xy[k])) return;  // nothing sensible to mark; the images will tell
@@ -329,7 +330,6 @@ int main(int argc, char** argv) {
     edge.w = w;
     edge.h = h;
     edge.bits.assign(size_t(w) * h, 0);
-    edge.triangles = 0;
 #endif
     c->draw();
     glFinish();

@@ -5,7 +5,7 @@
 // The bar (DESIGN.md "Conformance against OSMesa"): a pixel is drawn when either side differs
 // from the sentinel clear colour. Outside the near-edge mask both sides must agree on drawn / not
 // drawn, and where both drew every channel must be within max_diff (default 1/255). Under the
-// mask anything goes, counted as edge_mismatches. Recorded values must match exactly.
+// mask anything goes, counted as edge_mismatches. Recorded values must match exactly (as doubles).
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -128,12 +128,25 @@ Metrics compareImages(const Image& ours, const Image& other, const std::vector<u
   return m;
 }
 
+namespace {
+// Recorded values are doubles printed with %.17g, so parsing them back is exact. They match when
+// they are equal as doubles: NaN matches NaN, and 0 matches -0 (no GL program can tell them apart
+// by comparison; demanding Mesa's sign of zero would mean copying its operation order).
+bool sameValue(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  char *ea = nullptr, *eb = nullptr;
+  const double x = std::strtod(a.c_str(), &ea), y = std::strtod(b.c_str(), &eb);
+  if (*ea || *eb || a.empty() || b.empty()) return false;
+  return x == y || (std::isnan(x) && std::isnan(y));
+}
+}  // namespace
+
 void compareValues(const CaseInfo& ours, const CaseInfo& other, const std::string& otherLabel, Metrics& m) {
   for (const auto& [k, v] : ours.values) {
     const auto it = std::find_if(other.values.begin(), other.values.end(), [&](const auto& kv) { return kv.first == k; });
     if (it == other.values.end())
       m.valueMismatches.push_back(k + ": ours=" + v + " " + otherLabel + "=(not recorded)");
-    else if (it->second != v)
+    else if (!sameValue(it->second, v))
       m.valueMismatches.push_back(k + ": ours=" + v + " " + otherLabel + "=" + it->second);
   }
   for (const auto& [k, v] : other.values) {
