@@ -13,6 +13,9 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <sys/resource.h>
+#ifdef GL_COMPAT_OURS
+#include <gl_compat.h>  // per-draw statistics: what our rasterizer ran and skipped
+#endif
 
 #include <algorithm>
 #include <charconv>
@@ -192,6 +195,9 @@ int run(const Options& opt) {
   glClearDepth(1.0);
   std::vector<double> frameMs;
   frameMs.reserve(static_cast<size_t>(opt.frames));
+#ifdef GL_COMPAT_OURS
+  gl_compatResetStats();  // the counters then cover exactly the warm-up and timed frames
+#endif
   for (int i = 0; i < opt.warmup + opt.frames; ++i) {
     const auto t0 = Clock::now();
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -201,6 +207,10 @@ int run(const Options& opt) {
     if (i >= opt.warmup) frameMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   const GLenum glError = glGetError();
+#ifdef GL_COMPAT_OURS
+  GLCompatStats stats{};
+  gl_compatGetStats(&stats);
+#endif
 
   const double med = median(frameMs);
   const double mean = [&] {
@@ -240,7 +250,7 @@ int run(const Options& opt) {
     };
     auto num = [](double v) {
       char b[64];
-      std::snprintf(b, sizeof b, "%.6g", v);
+      std::snprintf(b, sizeof b, "%.9g", v);
       return std::string(b);
     };
     field("scene", jsonString(opt.scene.c_str()));
@@ -270,6 +280,32 @@ int run(const Options& opt) {
     char hb[32];
     std::snprintf(hb, sizeof hb, "\"%016llx\"", static_cast<unsigned long long>(hash));
     field("image_hash", hb);
+#ifdef GL_COMPAT_OURS
+    {
+      // Per frame, averaged over warm-up and timed frames (every frame does the same work).
+      const double n = static_cast<double>(opt.warmup + opt.frames);
+      std::string st = "{";
+      auto stat = [&](const char* k, unsigned long long v) {
+        if (st.size() > 1) st += ',';
+        st += jsonString(k);
+        st += ':';
+        st += num(static_cast<double>(v) / n);
+      };
+      stat("draws", stats.draws);
+      stat("trianglesIn", stats.trianglesIn);
+      stat("trianglesClipped", stats.trianglesClipped);
+      stat("trianglesCulled", stats.trianglesCulled);
+      stat("trianglesDegenerate", stats.trianglesDegenerate);
+      stat("trianglesRasterized", stats.trianglesRasterized);
+      stat("quadsShaded", stats.quadsShaded);
+      stat("fragmentsShaded", stats.fragmentsShaded);
+      stat("fragmentsWritten", stats.fragmentsWritten);
+      stat("depthTests", stats.depthTests);
+      stat("perspectiveQuads", stats.perspectiveQuads);
+      stat("genericPathDraws", stats.genericPathDraws);
+      field("gl_compat_stats_per_frame", st + "}");
+    }
+#endif
     std::string env = "{";
     for (const char* k : {"GL_COMPAT_THREADS", "GL_COMPAT_PROFILE", "GL_COMPAT_GENERIC",
                           "LP_NUM_THREADS", "GALLIUM_DRIVER", "GALLIVM_PERF"}) {

@@ -143,6 +143,8 @@ def summarize(runs, impl):
         "run_median_ms": [r["median_ms"] for r in runs],
         "run_min_ms": [r["min_ms"] for r in runs],
         "gl_errors": sorted({r["gl_error"] for r in runs if r["gl_error"]}),
+        **({"gl_compat_stats_per_frame": first["gl_compat_stats_per_frame"]}
+           if "gl_compat_stats_per_frame" in first else {}),
     }
 
 
