@@ -25,6 +25,11 @@ target_include_directories(gl_compat_obj
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(gl_compat_obj PRIVATE ${GL_COMPAT_WARNINGS} -fvisibility=hidden)
 target_compile_definitions(gl_compat_obj PRIVATE GL_COMPAT_BUILDING=1)
+# SSE4.2 is the floor (DESIGN.md: runtime dispatch to AVX2/AVX-512 above an SSE4 fallback);
+# x86-64-v2 brings no FMA, so rounding does not change with the target.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_options(gl_compat_obj PRIVATE -march=x86-64-v2)
+endif()
 
 add_library(gl_compat SHARED $<TARGET_OBJECTS:gl_compat_obj>)
 add_library(gl_compat_static STATIC $<TARGET_OBJECTS:gl_compat_obj>)

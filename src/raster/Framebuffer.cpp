@@ -11,7 +11,9 @@ void Framebuffer::resize(int w, int h) {
   if (w == width && h == height && !color.empty()) return;
   width = w;
   height = h;
-  const size_t n = size_t(w) * size_t(h);
+  // One row and two pixels of padding: a 2x2 quad at the right or top border reads its dead
+  // lanes' neighbours with vector loads (raster/Lanes.h loadQuad); nothing is stored there.
+  const size_t n = size_t(w) * size_t(h) + size_t(w) + 2;
   color.assign(n, 0u);
   depth32.clear();
   depth16.clear();

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <utility>
 
+#include "raster/Lanes.h"
 #include "raster/Numeric.h"
 
 namespace gl_compat {
@@ -77,48 +78,62 @@ struct LocalStats {
 
 constexpr uint8_t kLaneCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
 
-// Round half to even for v in [0, 2^24], branch-free so that the four lanes vectorize: below
-// 2^23, adding and subtracting 2^23 rounds in the FPU's default mode; from 2^23 on every float
-// is already an integer.
-inline uint32_t roundEvenNonNeg(float v) {
-  const float r = v < 8388608.0f ? (v + 8388608.0f) - 8388608.0f : v;
-  return uint32_t(int32_t(r));
-}
-inline float clamp01f(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
-
-// One 2x2 quad: lanes 0..3 are (x,y), (x+1,y), (x,y+1), (x+1,y+1). The stages run in the
-// order of GL 1.5 chapters 3.8–4.1; a stage the key turns off compiles away. Each stage works
-// on all four lanes at once (the loops vectorize) and masks the result with `live`.
+// One 2x2 quad: lanes 0..3 are (x,y), (x+1,y), (x,y+1), (x+1,y+1) (raster/Lanes.h). The
+// stages run in the order of GL 1.5 chapters 3.8–4.1; a stage the key turns off compiles
+// away. Each stage computes all four lanes and masks the result with `live`.
 template <class K>
 inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int qy, unsigned live,
                       LocalStats& st) {
+  namespace hn = lanes::hn;
+  using lanes::F4;
+  using lanes::U4;
   ++st.quads;
   st.fragments += kLaneCount[live];
   const size_t W = size_t(fb.width);
   const size_t row0 = size_t(qy) * W + size_t(qx), row1 = row0 + W;
-  const size_t idx[4] = {row0, row0 + 1, row1, row1 + 1};
-  const float fx[4] = {float(qx), float(qx + 1), float(qx), float(qx + 1)};
-  const float fy[4] = {float(qy), float(qy), float(qy + 1), float(qy + 1)};
+  const F4 fx = lanes::laneX(qx), fy = lanes::laneY(qy);
 
   // Depth test (§4.1.5). z is linear in window space; stored with rounding (SPEC_NOTES 5.3).
   if (key.depthFunc() != DepthFunc::Off) {
     ++st.depthTests;
     const float zmax = key.depth16() ? 65535.0f : 16777215.0f;
-    uint32_t zi[4], stored[4];
-    for (int i = 0; i < 4; ++i) {
-      const float z = s.z.c + s.z.dx * fx[i] + s.z.dy * fy[i];
-      zi[i] = roundEvenNonNeg(clamp01f(z) * zmax);
+    const F4 z = lanes::clamp01(lanes::plane(s.z.c, s.z.dx, s.z.dy, fx, fy));
+    const U4 zi = lanes::roundToU32(hn::Mul(z, lanes::splat(zmax)));
+    alignas(16) uint32_t storedArr[4];
+    U4 stored;
+    if (key.depth16()) {
+      const uint16_t* d = fb.depth16.data();
+      storedArr[0] = d[row0];
+      storedArr[1] = d[row0 + 1];
+      storedArr[2] = d[row1];
+      storedArr[3] = d[row1 + 1];
+      stored = hn::Load(lanes::DU(), storedArr);
+    } else {
+      stored = lanes::loadQuad(fb.depth32.data() + row0, fb.depth32.data() + row1);
     }
-    for (int i = 0; i < 4; ++i) stored[i] = key.depth16() ? fb.depth16[idx[i]] : fb.depth32[idx[i]];
-    unsigned pass = 0;
-    for (int i = 0; i < 4; ++i) pass |= depthPasses(key.depthFunc(), zi[i], stored[i]) ? 1u << i : 0u;
+    // Depth values are below 2^24: signed comparisons order them correctly.
+    const lanes::I4 a = hn::BitCast(lanes::DI(), zi), b = hn::BitCast(lanes::DI(), stored);
+    unsigned pass = 0xF;
+    switch (key.depthFunc()) {
+      case DepthFunc::Never: pass = 0; break;
+      case DepthFunc::Less: pass = lanes::maskBits(lanes::DI(), hn::Lt(a, b)); break;
+      case DepthFunc::Equal: pass = lanes::maskBits(lanes::DI(), hn::Eq(a, b)); break;
+      case DepthFunc::LEqual: pass = lanes::maskBits(lanes::DI(), hn::Not(hn::Gt(a, b))) ; break;
+      case DepthFunc::Greater: pass = lanes::maskBits(lanes::DI(), hn::Gt(a, b)); break;
+      case DepthFunc::NotEqual: pass = 0xF & ~lanes::maskBits(lanes::DI(), hn::Eq(a, b)); break;
+      case DepthFunc::GEqual: pass = 0xF & ~lanes::maskBits(lanes::DI(), hn::Lt(a, b)); break;
+      default: break;
+    }
     live &= pass;
     if (!live) return;
     if (key.depthWrite()) {
+      alignas(16) uint32_t zw[4];
+      hn::Store(zi, lanes::DU(), zw);
+      const size_t idx[4] = {row0, row0 + 1, row1, row1 + 1};
       for (int i = 0; i < 4; ++i) {
         if (!(live & (1u << i))) continue;
-        if (key.depth16()) fb.depth16[idx[i]] = uint16_t(zi[i]);
-        else fb.depth32[idx[i]] = zi[i];
+        if (key.depth16()) fb.depth16[idx[i]] = uint16_t(zw[i]);
+        else fb.depth32[idx[i]] = zw[i];
       }
     }
   }
@@ -126,37 +141,41 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
   if (key.colorWrite() == 0) return;
 
   // Colour: flat, or interpolated (perspective-correct through 1/w, SPEC_NOTES 5.2).
-  float rgba[4][4];  // [channel][lane]
+  F4 rgba[4];
   if (!key.smooth()) {
-    for (int c = 0; c < 4; ++c)
-      for (int i = 0; i < 4; ++i) rgba[c][i] = s.flat[c];
+    for (int c = 0; c < 4; ++c) rgba[c] = lanes::splat(s.flat[c]);
   } else if (key.perspective()) {
     ++st.perspectiveQuads;
-    float w[4];
-    for (int i = 0; i < 4; ++i) w[i] = 1.0f / (s.oow.c + s.oow.dx * fx[i] + s.oow.dy * fy[i]);
-    for (int c = 0; c < 4; ++c)
-      for (int i = 0; i < 4; ++i) rgba[c][i] = (s.col[c].c + s.col[c].dx * fx[i] + s.col[c].dy * fy[i]) * w[i];
+    const F4 w = hn::Div(lanes::splat(1.0f), lanes::plane(s.oow.c, s.oow.dx, s.oow.dy, fx, fy));
+    for (int c = 0; c < 4; ++c) rgba[c] = hn::Mul(lanes::plane(s.col[c].c, s.col[c].dx, s.col[c].dy, fx, fy), w);
   } else {
-    for (int c = 0; c < 4; ++c)
-      for (int i = 0; i < 4; ++i) rgba[c][i] = s.col[c].c + s.col[c].dx * fx[i] + s.col[c].dy * fy[i];
+    for (int c = 0; c < 4; ++c) rgba[c] = lanes::plane(s.col[c].c, s.col[c].dx, s.col[c].dy, fx, fy);
   }
 
   // To unorm8 (round half to even of v*255, SPEC_NOTES 0), colour mask and write (§4.2.2).
-  uint32_t px[4];
-  for (int i = 0; i < 4; ++i)
-    px[i] = roundEvenNonNeg(clamp01f(rgba[0][i]) * 255.0f) | roundEvenNonNeg(clamp01f(rgba[1][i]) * 255.0f) << 8 |
-            roundEvenNonNeg(clamp01f(rgba[2][i]) * 255.0f) << 16 | roundEvenNonNeg(clamp01f(rgba[3][i]) * 255.0f) << 24;
   // Byte c of a pixel word is channel c in memory order (little-endian hosts).
   static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "colour words assume little-endian");
+  const F4 k255 = lanes::splat(255.0f);
+  U4 px = lanes::roundToU32(hn::Mul(lanes::clamp01(rgba[0]), k255));
+  px = hn::Or(px, hn::ShiftLeft<8>(lanes::roundToU32(hn::Mul(lanes::clamp01(rgba[1]), k255))));
+  px = hn::Or(px, hn::ShiftLeft<16>(lanes::roundToU32(hn::Mul(lanes::clamp01(rgba[2]), k255))));
+  px = hn::Or(px, hn::ShiftLeft<24>(lanes::roundToU32(hn::Mul(lanes::clamp01(rgba[3]), k255))));
   const uint32_t cw = key.colorWrite();
   const uint32_t writeMask = (cw & 1 ? 0xffu : 0u) | (cw & 2 ? 0xff00u : 0u) | (cw & 4 ? 0xff0000u : 0u) |
                              (cw & 8 ? 0xff000000u : 0u);
   uint32_t* color = fb.color.data();
-  for (int i = 0; i < 4; ++i) {
-    if (!(live & (1u << i))) continue;
-    if (writeMask == 0xffffffffu) color[idx[i]] = px[i];
-    else color[idx[i]] = (color[idx[i]] & ~writeMask) | (px[i] & writeMask);
+  if (writeMask != 0xffffffffu) {
+    const U4 old = lanes::loadQuad(color + row0, color + row1);
+    const U4 m = hn::Set(lanes::DU(), writeMask);
+    px = hn::Or(hn::And(px, m), hn::AndNot(m, old));
   }
+  alignas(16) uint32_t out[4];
+  hn::Store(px, lanes::DU(), out);
+  // Only live lanes are stored: a dead lane may lie outside the buffer or in another tile.
+  if (live & 1) color[row0] = out[0];
+  if (live & 2) color[row0 + 1] = out[1];
+  if (live & 4) color[row1] = out[2];
+  if (live & 8) color[row1 + 1] = out[3];
   st.written += kLaneCount[live];
 }
 

@@ -19,7 +19,7 @@ inline constexpr int kMaxAttribDepth = 16;
 inline constexpr int kMaxNameDepth = 64;
 inline constexpr int kMaxListNesting = 64;
 inline constexpr int kMaxTextureUnits = 8;
-inline constexpr int kMaxClipPlanes = 6;
+inline constexpr int kMaxClipPlanes = 8;  // Mesa reports 8
 inline constexpr int kMaxViewportDim = 16384;
 inline constexpr int kMaxFramebufferDim = 16384;
 

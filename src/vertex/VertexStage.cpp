@@ -10,7 +10,7 @@ namespace gl_compat {
 namespace {
 
 constexpr int kFrustumPlanes = 6;
-constexpr int kMaxPlanes = kFrustumPlanes + 6;
+constexpr int kMaxPlanes = kFrustumPlanes + 8;
 // Clipping keeps at most one extra vertex per plane.
 constexpr int kMaxPolyVerts = 3 + kMaxPlanes;
 

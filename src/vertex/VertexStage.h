@@ -24,7 +24,7 @@ struct VertexBatch {
 struct VertexState {
   Mat4 mvp{1.0f};        // projection * modelview, multiplied in float as the reference does
   Mat4 modelview{1.0f};  // for eye coordinates (user clip planes)
-  Vec4 userPlane[6]{};   // eye space, enabled planes only
+  Vec4 userPlane[8]{};   // eye space, enabled planes only (MAX_CLIP_PLANES 8)
   int numUserPlanes = 0;
   float vpScale[3] = {1, 1, 1}, vpOffset[3] = {0, 0, 0};  // window = ndc * scale + offset
   bool flat = false;

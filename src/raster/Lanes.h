@@ -1,0 +1,57 @@
+// src/raster/Lanes.h — the 2x2 quad as four SIMD lanes (Google Highway, static target:
+// SSE2 and up on x86-64). Lane i is pixel (x + (i & 1), y + (i >> 1)). Thin named operations
+// only; no intrinsics elsewhere. Multiply and add stay separate operations (no MulAdd): the
+// build forbids fused multiply-adds so every target rounds alike (DESIGN.md Numerics).
+#pragma once
+#include <hwy/highway.h>
+
+#include <cstdint>
+
+namespace gl_compat::lanes {
+
+namespace hn = hwy::HWY_NAMESPACE;
+using DF = hn::FixedTag<float, 4>;
+using DI = hn::FixedTag<int32_t, 4>;
+using DU = hn::FixedTag<uint32_t, 4>;
+using DU2 = hn::FixedTag<uint32_t, 2>;
+using F4 = hn::Vec<DF>;
+using I4 = hn::Vec<DI>;
+using U4 = hn::Vec<DU>;
+
+inline F4 splat(float v) { return hn::Set(DF(), v); }
+
+// The quad's pixel coordinates (as floats) for lanes 0..3.
+inline F4 laneX(int qx) {
+  alignas(16) const float v[4] = {float(qx), float(qx + 1), float(qx), float(qx + 1)};
+  return hn::Load(DF(), v);
+}
+inline F4 laneY(int qy) {
+  alignas(16) const float v[4] = {float(qy), float(qy), float(qy + 1), float(qy + 1)};
+  return hn::Load(DF(), v);
+}
+
+// c + dx*x + dy*y, rounded after each operation.
+inline F4 plane(float c, float dx, float dy, F4 x, F4 y) {
+  return hn::Add(hn::Add(splat(c), hn::Mul(splat(dx), x)), hn::Mul(splat(dy), y));
+}
+
+inline F4 clamp01(F4 v) { return hn::Min(hn::Max(v, splat(0.0f)), splat(1.0f)); }  // NaN -> 0 on x86
+
+// Round half to even (the FPU's default mode) to int32: cvtps2dq on x86.
+inline U4 roundToU32(F4 v) { return hn::BitCast(DU(), hn::NearestInt(v)); }
+
+// Four 32-bit values at row0[0..1] and row1[0..1] (the buffers are padded so both pairs can
+// be read even at the right and top borders).
+inline U4 loadQuad(const uint32_t* row0, const uint32_t* row1) {
+  return hn::Combine(DU(), hn::LoadU(DU2(), row1), hn::LoadU(DU2(), row0));
+}
+
+// Lane i of the mask as bit i.
+template <class D, class M>
+inline unsigned maskBits(D d, M m) {
+  uint8_t bits[8] = {};
+  hn::StoreMaskBits(d, m, bits);
+  return bits[0] & 0xFu;
+}
+
+}  // namespace gl_compat::lanes
