@@ -3,7 +3,7 @@
 // A case is one function issuing plain GL 1.x (+ GLU) calls. Every case source is compiled
 // twice: into conf_ours (our headers, linked with gl_compat) and into conf_ref (Debian's
 // headers, linked with -lOSMesa -lGLU only). Neither program knows which it is, except for
-// the CONF_OURS macro in the harness's main.
+// the GL_COMPAT_OURS macro in the harness's main.
 //
 // Before draw() runs, the harness has made a fresh OSMesa RGBA context current on a
 // width x height GL_UNSIGNED_BYTE buffer with 24 depth bits and 8 stencil bits, and cleared
