@@ -141,6 +141,8 @@ def summarize(runs, impl):
         "threads": impl["threads"],
         "env": {**impl["env"], **{k: None for k in CONTROLLED_ENV if k not in impl["env"]}},
         "run_median_ms": [r["median_ms"] for r in runs],
+        "spread": (max(r["median_ms"] for r in runs) - min(r["median_ms"] for r in runs))
+                  / (2 * ms) if ms > 0 else 0.0,
         "run_min_ms": [r["min_ms"] for r in runs],
         "gl_errors": sorted({r["gl_error"] for r in runs if r["gl_error"]}),
         **({"gl_compat_stats_per_frame": first["gl_compat_stats_per_frame"]}
@@ -167,6 +169,13 @@ def cpu_model():
     return platform.processor() or None
 
 
+def loadavg():
+    try:
+        return " ".join(f"{x:.2f}" for x in os.getloadavg())
+    except OSError:
+        return "?"
+
+
 def fmt(v, spec):
     return "—" if v is None else format(v, spec)
 
@@ -179,14 +188,18 @@ def markdown(results):
            f"{meta['repeats']} process runs; {meta['cpu_count']} cores ({meta['cpu_model']}); "
            f"commit {meta['git_commit'] or '?'}.",
            "“vs llvmpipe” is llvmpipe's ms/frame over this one's, against llvmpipe with the same "
-           "thread count (above 1: faster than llvmpipe). Compare only within one run.", ""]
+           "thread count (above 1: faster than llvmpipe). “spread” is half the range of the "
+           "per-run medians over their median: the run-to-run noise. Load average "
+           f"{meta['loadavg_start']} at the start, {meta['loadavg_end']} at the end. "
+           "Compare only within one run.", ""]
     for scene, data in results["scenes"].items():
         out += [f"## {scene} — {data['summary']}", "",
-                "| implementation | threads | ms/frame | Mpixel/s | Mtri/s | vs llvmpipe "
+                "| implementation | threads | ms/frame | spread | Mpixel/s | Mtri/s | vs llvmpipe "
                 "| peak RSS MB | renderer |",
-                "|---|---|---:|---:|---:|---:|---:|---|"]
+                "|---|---|---:|---:|---:|---:|---:|---:|---|"]
         for name, r in data["results"].items():
             out.append(f"| {name} | {r['threads']} | {r['median_ms']:.3f} | "
+                       f"±{100 * r['spread']:.0f}% | "
                        f"{r['mpixels_per_s']:.1f} | {r['mtriangles_per_s']:.3f} | "
                        f"{fmt(r.get('vs_llvmpipe'), '.2f')} | {r['peak_rss_kb'] / 1024:.1f} | "
                        f"{r['renderer']} |")
@@ -236,6 +249,9 @@ def main():
     else:
         scenes = all_scenes
 
+    load_start = loadavg()
+    if os.getloadavg()[0] > 0.5:
+        log(f"run_bench: note: load average {load_start} — other work is running, expect noise")
     runs = {(s, i["name"]): [] for s, _ in scenes for i in impls}
     total = len(runs) * args.repeats
     done = 0
@@ -266,6 +282,7 @@ def main():
             "slow_frames": args.slow_frames, "slow_warmup": args.slow_warmup,
             "repeats": args.repeats, "ours": args.ours, "ref": args.ref,
             "git_commit": git_commit(os.path.dirname(os.path.abspath(__file__))),
+            "loadavg_start": load_start, "loadavg_end": loadavg(),
             "recorded_env": {k: os.environ[k] for k in RECORDED_ENV if k in os.environ},
             "ratio": "llvmpipe median ms / this median ms, same thread count",
         },
