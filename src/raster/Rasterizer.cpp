@@ -18,8 +18,9 @@ namespace {
 
 // Subpixel precision: vertices snap to 1/256 pixel, round to nearest (SPEC_NOTES 5.1,
 // llvmpipe FIXED_ORDER 8). Window coordinates are bounded by clipping to the viewport, whose
-// dimensions are at most 16384 = 2^14: snapped coordinates fit in 2^23 (with margin), edge
-// deltas in 2^24, and every edge-function term A*px, B*py, C in 2^24 * 2^24 = 2^48 < 2^63.
+// origin is clamped to ±16384 and size to 16384 (api_state.cpp glViewport): x, y lie in
+// [-2^14, 2^15], snapped coordinates in [-2^22, 2^23], edge deltas below 2^24, A and B below
+// 2^32, and every edge-function term (A*px with px < 2^14, C = dy*X - dx*Y) below 2^49 < 2^63.
 constexpr int kSubpixelBits = 8;
 constexpr float kSubpixelScale = float(1 << kSubpixelBits);
 

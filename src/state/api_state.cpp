@@ -154,9 +154,12 @@ GLAPI void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
   GLC_CONTEXT_OR_RETURN();
   GLC_OUTSIDE_BEGIN_END();
   if (w < 0 || h < 0) return ctx->recordError(GL_INVALID_VALUE);
-  // Width and height are silently clamped to MAX_VIEWPORT_DIMS (§2.11.1).
-  ctx->st.viewport[0] = x;
-  ctx->st.viewport[1] = y;
+  // Width and height are silently clamped to MAX_VIEWPORT_DIMS (§2.11.1); the origin to
+  // [-16384, 16384], the viewport bounds the reference enforces (it has ARB_viewport_array).
+  // Window coordinates then stay within [-16384, 32768], which bounds the rasterizer's
+  // fixed-point arithmetic (raster/Rasterizer.cpp).
+  ctx->st.viewport[0] = std::clamp(x, -kMaxViewportDim, kMaxViewportDim);
+  ctx->st.viewport[1] = std::clamp(y, -kMaxViewportDim, kMaxViewportDim);
   ctx->st.viewport[2] = std::min(w, kMaxViewportDim);
   ctx->st.viewport[3] = std::min(h, kMaxViewportDim);
   ctx->markDirty(kDirtyTransform);
