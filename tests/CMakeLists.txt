@@ -12,3 +12,6 @@ endif()
 
 # The public headers compile as C99 and C++20, with and without GL_GLEXT_PROTOTYPES.
 include(${CMAKE_CURRENT_SOURCE_DIR}/headers/HeadersCompile.cmake)
+
+# Installs this build into a temporary prefix and builds a consumer with find_package and pkg-config.
+include(${CMAKE_CURRENT_SOURCE_DIR}/install/InstallTest.cmake)
