@@ -250,3 +250,18 @@ CONF_CASE(clip_polygon_many_planes, "clip", 80, 60) {
   }
   glEnd();
 }
+
+// An extreme perspective (near 0.001, far 1e5, 90 degrees): a floor triangle from just beyond
+// the near plane to far away, and a triangle in front of it, depth-tested.
+CONF_CASE(clip_extreme_near_far, "clip depth", 96, 64) {
+  perspective(90.0, 1.5, 0.001, 1e5);
+  glEnable(GL_DEPTH_TEST);
+  glBegin(GL_TRIANGLES);
+  glColor3f(1, 0, 0); glVertex3f(-1, -0.5f, -0.0005f);
+  glColor3f(0, 1, 0); glVertex3f(1, -0.5f, -0.0005f);
+  glColor3f(0, 0, 1); glVertex3f(0, -0.5f, -5e4f);
+  glColor3f(1, 1, 0); glVertex3f(-3, -2, -3);
+  glColor3f(0, 1, 1); glVertex3f(3, -1, -3.5f);
+  glColor3f(1, 0, 1); glVertex3f(0, 3, -2.5f);
+  glEnd();
+}

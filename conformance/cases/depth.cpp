@@ -209,3 +209,49 @@ CONF_CASE(depth_equal_redraw, "depth", 80, 64) {
   glDepthFunc(GL_EQUAL);
   draw(true);
 }
+
+// The same sloped perspective triangle redrawn with GL_EQUAL but its vertices rotated (v1, v2,
+// v0): the reference's depth plane then differs in the last bits, so only part of it passes —
+// this pins down exactly how depth is interpolated and rounded.
+CONF_CASE(depth_equal_rotated_order, "depth", 80, 64) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1, 1, -0.8, 0.8, 1, 10);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslatef(0, 0, -3);
+  glRotatef(40, 1, 0.5f, 0);
+  glEnable(GL_DEPTH_TEST);
+  const float v[3][3] = {{-1.5f, -1.2f, 0.0f}, {1.5f, -1.0f, 0.9f}, {0.2f, 1.3f, -0.4f}};
+  glColor3f(1, 0, 0);
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < 3; ++i) glVertex3fv(v[i]);
+  glEnd();
+  glDepthFunc(GL_EQUAL);
+  glColor3f(0, 1, 0);
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < 3; ++i) glVertex3fv(v[(i + 1) % 3]);
+  glEnd();
+}
+
+// A wall facing the eye at distance 100 and a second wall crossing it at a very shallow angle,
+// under a wide near/far ratio (0.05 .. 500): near their crossing line the two depths are within
+// a unit of the 24-bit buffer, so which wall wins each pixel there depends on exactly how depth
+// is interpolated and rounded (a z-fighting band).
+CONF_CASE(depth_zfight_far, "depth", 96, 64) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  gluPerspective(40.0, 1.5, 0.05, 500.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  glBegin(GL_QUADS);
+  glColor3f(1, 0, 0);
+  glVertex3f(-60, -40, -100); glVertex3f(60, -40, -100);
+  glVertex3f(60, 40, -100); glVertex3f(-60, 40, -100);
+  auto z = [](float x, float y) { return -100.0f + 0.002f * x + 0.0005f * y; };
+  glColor3f(0, 1, 0);
+  glVertex3f(-60, -40, z(-60, -40)); glVertex3f(60, -40, z(60, -40));
+  glVertex3f(60, 40, z(60, 40)); glVertex3f(-60, 40, z(-60, 40));
+  glEnd();
+}

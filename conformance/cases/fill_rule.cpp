@@ -206,12 +206,12 @@ CONF_CASE(fill_subpixel_tris_grid, "fill-rule", 37, 29) {
       const float x = 1.0f + 3 * i + ((i + j) % 8) / 8.0f;
       const float y = 1.0f + 3 * j + ((i * 3 + j) % 8) / 8.0f;
       hashColor(n++);
-      switch ((i + 2 * j) % 4) {
-        case 0: glVertex2f(x, y); glVertex2f(x + 0.75f, y); glVertex2f(x, y + 0.75f); break;
-        case 1: glVertex2f(x + 0.875f, y); glVertex2f(x + 0.875f, y + 0.875f); glVertex2f(x, y + 0.5f); break;
-        case 2: glVertex2f(x, y); glVertex2f(x + 1.0f, y + 0.5f); glVertex2f(x + 0.25f, y + 1.0f); break;
-        default: glVertex2f(x + 0.5f, y); glVertex2f(x + 0.5f, y + 1.0f); glVertex2f(x, y + 0.5f); break;
-      }
+      static const float kShapes[4][6] = {{0, 0, 0.75f, 0, 0, 0.75f},
+                                          {0.875f, 0, 0.875f, 0.875f, 0, 0.5f},
+                                          {0, 0, 1.0f, 0.5f, 0.25f, 1.0f},
+                                          {0.5f, 0, 0.5f, 1.0f, 0, 0.5f}};
+      const float* t = kShapes[(i + 2 * j) % 4];
+      for (int k = 0; k < 3; ++k) glVertex2f(x + t[2 * k], y + t[2 * k + 1]);
     }
   }
   glEnd();

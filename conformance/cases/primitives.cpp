@@ -114,6 +114,22 @@ CONF_CASE(prim_quads_clipped, "polygon-modes clip", 64, 64) {
   glEnd();
 }
 
+// Two glBegin(GL_QUADS) blocks in a row, the second crossing the right edge: on the reference
+// consecutive same-mode blocks are drawn as one batch, so the unclipped first quad is split like
+// the clipped one (v1-v3).
+CONF_CASE(prim_quads_batched_with_clipped, "polygon-modes clip", 64, 32) {
+  pixelOrtho(64, 32);
+  for (int q = 0; q < 2; ++q) {
+    const float x = q ? 50.0f : 4.0f;
+    glBegin(GL_QUADS);
+    glColor3ubv(kPalette[0]); glVertex2f(x, 4);
+    glColor3ubv(kPalette[1]); glVertex2f(x + 20, 4);
+    glColor3ubv(kPalette[2]); glVertex2f(x + 20, 24);
+    glColor3ubv(kPalette[3]); glVertex2f(x, 24);
+    glEnd();
+  }
+}
+
 // A GL_QUAD_STRIP of eight vertices (three quads) with distinct colours, and a trailing odd
 // vertex that is ignored.
 CONF_CASE(prim_quad_strip_smooth, "polygon-modes", 96, 64) {
@@ -159,6 +175,18 @@ CONF_CASE(prim_quad_splits_perspective, "polygon-modes", 160, 60) {
     glEnd();
     glPopMatrix();
   }
+}
+
+// A 100-vertex smooth GL_POLYGON (a circle): a long fan from vertex 0 with thin triangles.
+CONF_CASE(prim_polygon_100_vertices, "polygon-modes fill-rule", 96, 96) {
+  pixelOrtho(96, 96);
+  glBegin(GL_POLYGON);
+  for (int i = 0; i < 100; ++i) {
+    const double a = 2 * 3.14159265358979323846 * i / 100;
+    glColor3d(0.5 + 0.5 * std::cos(3 * a), 0.5 + 0.5 * std::sin(2 * a), i / 100.0);
+    glVertex2d(48 + 45 * std::cos(a), 48 + 45 * std::sin(a));
+  }
+  glEnd();
 }
 
 // glRect in all its forms (f, d, i, s and the v variants), with reversed corners, under a

@@ -93,7 +93,8 @@ CONF_CASE(scissor_depth_clear, "scissor depth clear", 64, 64) {
   glEnable(GL_DEPTH_TEST);
   glColor3f(0.3f, 0.3f, 0.8f);
   glBegin(GL_QUADS);
-  glVertex3f(0, 0, 0.5f); glVertex3f(64, 0, 0.5f); glVertex3f(64, 64, 0.5f); glVertex3f(0, 64, 0.5f);
+  glVertex3f(0, 0, 0.5f); glVertex3f(64, 0, 0.5f);
+  glVertex3f(64, 64, 0.5f); glVertex3f(0, 64, 0.5f);
   glEnd();
   glEnable(GL_SCISSOR_TEST);
   glScissor(9, 17, 33, 19);

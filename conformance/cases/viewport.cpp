@@ -145,3 +145,34 @@ CONF_CASE(viewport_state, "viewport state", 64, 48) {
   glEnd();
   glViewport(0, 0, 64, 48);
 }
+
+// The largest viewport (16384 square) placed at (-8000, -6000) so the buffer sees a window near
+// its middle, with a matching glOrtho: a flat grid of small arbitrary triangles must land on
+// the same pixels despite the large window coordinates.
+CONF_CASE(viewport_huge_offset_grid, "viewport fill-rule", 64, 64) {
+  glViewport(-8000, -6000, 16384, 16384);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(-8000, 8384, -6000, 10384, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glShadeModel(GL_FLAT);
+  glBegin(GL_TRIANGLES);
+  unsigned n = 0;
+  auto colour = [&]() {
+    const unsigned h = (++n) * 2654435761u;
+    glColor3ub(static_cast<GLubyte>(h >> 24), static_cast<GLubyte>(h >> 16),
+               static_cast<GLubyte>(h >> 8));
+  };
+  for (int j = 0; j < 16; ++j) {
+    for (int i = 0; i < 16; ++i) {
+      const float x = i * 4 + 0.37f, y = j * 4 + 0.61f;
+      colour();
+      glVertex2f(x, y); glVertex2f(x + 4.1f, y + 0.3f); glVertex2f(x + 0.2f, y + 3.9f);
+      colour();
+      glVertex2f(x + 4.1f, y + 0.3f); glVertex2f(x + 4.0f, y + 4.2f);
+      glVertex2f(x + 0.2f, y + 3.9f);
+    }
+  }
+  glEnd();
+}
