@@ -1,22 +1,15 @@
 // conformance/cases/clear.cpp — glClear, glClearColor and glClearDepth: float-to-unorm8
 // rounding of clear colours, clamping, which buffers a clear touches, and depth clears checked
 // with EQUAL / LEQUAL / LESS.
-#include "Case.h"
+#include "CaseUtil.h"
 
 #include <cmath>
 
 namespace {
 
-void pixelOrtho(int w, int h) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, w, 0, h, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-}
+using conf::eyeZ;
+using conf::pixelOrtho;
 
-// Eye z for a window depth d under pixelOrtho.
-float eyeZ(float d) { return 1.0f - 2.0f * d; }
 
 void clearBox(int x, int y, int w, int h, float r, float g, float b, float a) {
   glScissor(x, y, w, h);

@@ -2,19 +2,13 @@
 //
 // The buffer is RGBA, so masked alpha writes are visible in the recorded buffer (the sentinel's
 // alpha is 127) even though a PNG viewer hides them.
-#include "Case.h"
+#include "CaseUtil.h"
 
 #include <cstdio>
 
 namespace {
 
-void pixelOrtho(int w, int h) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, w, 0, h, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-}
+using conf::pixelOrtho;
 
 // A smooth background over [x0, x1] x [y0, y1] with varying alpha.
 void background(float x0, float y0, float x1, float y1, float z = 0) {

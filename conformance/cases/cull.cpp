@@ -1,19 +1,13 @@
 // conformance/cases/cull.cpp — face culling: glCullFace(FRONT / BACK / FRONT_AND_BACK),
 // glFrontFace(CW / CCW), winding of strips, fans, quads and polygons, and winding flipped by
 // transforms (it is decided in window coordinates).
-#include "Case.h"
+#include "CaseUtil.h"
 
 #include <cstdio>
 
 namespace {
 
-void pixelOrtho(int w, int h) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, w, 0, h, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-}
+using conf::pixelOrtho;
 
 void tri(float ax, float ay, float bx, float by, float cx, float cy) {
   glColor3f(1, 0, 0); glVertex2f(ax, ay);

@@ -3,20 +3,13 @@
 //
 // Under glOrtho(0, w, 0, h, -1, 1) a vertex at eye z lands at window depth (1 - z) / 2, so
 // z = 0.5, 0, -0.5 give 0.25, 0.5, 0.75 exactly.
-#include "Case.h"
+#include "CaseUtil.h"
 
 namespace {
 
-void pixelOrtho(int w, int h) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, w, 0, h, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-}
+using conf::eyeZ;
+using conf::pixelOrtho;
 
-// Eye z for a window depth d under pixelOrtho.
-float eyeZ(float d) { return 1.0f - 2.0f * d; }
 
 void quad(float x0, float y0, float x1, float y1, float z) {
   glVertex3f(x0, y0, z); glVertex3f(x1, y0, z); glVertex3f(x1, y1, z); glVertex3f(x0, y1, z);

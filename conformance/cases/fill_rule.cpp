@@ -5,21 +5,16 @@
 // Cases named *_grid put every vertex on the 1/256-pixel lattice (integer and .5 coordinates under
 // glOrtho(0, w, 0, h)), where coverage must match the reference exactly; the others use arbitrary
 // coordinates.
-#include "Case.h"
+#include "CaseUtil.h"
 
 #include <cmath>
 
 namespace {
 
+using conf::pixelOrtho;
+
 constexpr double kPi = 3.14159265358979323846;
 
-void pixelOrtho(int w, int h) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, w, 0, h, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-}
 
 // A colour that differs strongly between consecutive indices.
 void hashColor(unsigned i) {

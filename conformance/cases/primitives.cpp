@@ -4,19 +4,13 @@
 // Vertices get distinct, saturated colours, so smooth shading shows how a quad or polygon is split
 // into triangles and flat shading shows which vertex provokes each primitive. The provoking-vertex
 // cases draw the same geometry twice: smooth on the left half, flat on the right.
-#include "Case.h"
+#include "CaseUtil.h"
 
 #include <cmath>
 
 namespace {
 
-void pixelOrtho(int w, int h) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, w, 0, h, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-}
+using conf::pixelOrtho;
 
 const GLubyte kPalette[12][3] = {
     {255, 0, 0},   {0, 255, 0},   {0, 0, 255},   {255, 255, 255}, {255, 255, 0}, {0, 255, 255},

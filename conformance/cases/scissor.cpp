@@ -1,15 +1,9 @@
 // conformance/cases/scissor.cpp — glScissor and GL_SCISSOR_TEST on drawing and on glClear.
-#include "Case.h"
+#include "CaseUtil.h"
 
 namespace {
 
-void pixelOrtho(int w, int h) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, w, 0, h, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-}
+using conf::pixelOrtho;
 
 // A smooth quad over the whole w x h buffer.
 void fullQuad(int w, int h, float z = 0) {
