@@ -55,6 +55,10 @@ tree() {
   local counts
   counts=$(grep -Eo '[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -1)
   [ -n "$counts" ] && summary[-1]+=" [$counts]"
+  local t
+  while read -r t; do summary+=("    failed: $t"); done \
+    < <(sed -n '/The following tests FAILED:/,/^[^[:space:]]/s/^[[:space:]]\+[0-9]\+ - //p' "$log")
+  return 0
 }
 
 if step deps "$root/scripts/deps.sh" test; then
