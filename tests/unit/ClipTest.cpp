@@ -129,6 +129,58 @@ class Clip : public ::testing::Test {
   Context ctx{W, H};
 };
 
+// Draws the object-space triangle `obj` with colours `col` under the current matrices, and
+// compares it with the reference built from the same (float) matrices in double precision:
+// coverage, colour (1/255) and depth (1e-5) of every pixel. Returns how many drawn pixels lie
+// within `band` in NDC depth of zCut.
+int drawAndCompare(const Context& ctx, int w, int h, const double obj[3][3], const double col[3][3], double zCut,
+                   double band = 0.1) {
+  double mv[16], pr[16];
+  glGetDoublev(GL_MODELVIEW_MATRIX, mv);
+  glGetDoublev(GL_PROJECTION_MATRIX, pr);
+  HomTriangle t{};
+  for (int i = 0; i < 3; ++i) {
+    double eye[4], v[4] = {obj[i][0], obj[i][1], obj[i][2], 1.0};
+    for (int r = 0; r < 4; ++r) eye[r] = mv[r] * v[0] + mv[4 + r] * v[1] + mv[8 + r] * v[2] + mv[12 + r] * v[3];
+    for (int r = 0; r < 4; ++r) t.V[i][r] = pr[r] * eye[0] + pr[4 + r] * eye[1] + pr[8 + r] * eye[2] + pr[12 + r] * eye[3];
+    for (int c = 0; c < 3; ++c) t.C[i][c] = col[i][c];
+  }
+  glEnable(GL_DEPTH_TEST);  // so depth is written (LESS against the cleared 1.0 always passes)
+  gl_compatResetStats();
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < 3; ++i) {
+    glColor3dv(col[i]);
+    glVertex3dv(obj[i]);
+  }
+  glEnd();
+  const GLCompatStats s = gltest::stats();
+  EXPECT_EQ(s.trianglesClipped, 1u);
+  EXPECT_GE(s.trianglesRasterized, 2u);  // a cut triangle is at least a quadrilateral
+
+  const auto img = ctx.read();
+  const Comparison r = compare(t, img, w, h);
+  EXPECT_EQ(r.coverageErrors, 0);
+  EXPECT_EQ(r.colourErrors, 0) << "max difference " << r.maxColourDiff;
+  EXPECT_GT(r.judgedIn, 1000);
+
+  std::vector<float> depth(size_t(w) * size_t(h), -1.0f);
+  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  int nearCut = 0, depthErrors = 0;
+  double maxDepthDiff = 0;
+  for (int py = 0; py < h; ++py)
+    for (int px = 0; px < w; ++px) {
+      const size_t i = size_t(py) * size_t(w) + size_t(px);
+      if (img[i] == 0) continue;
+      const Eval e = t.at((px + 0.5) * 2.0 / w - 1.0, (py + 0.5) * 2.0 / h - 1.0);
+      const double diff = std::fabs(depth[i] - (e.zNdc + 1) / 2);
+      maxDepthDiff = std::max(maxDepthDiff, diff);
+      depthErrors += diff > 1e-5;
+      nearCut += std::fabs(e.zNdc - zCut) < band;
+    }
+  EXPECT_EQ(depthErrors, 0) << "max depth difference " << maxDepthDiff;
+  return nearCut;
+}
+
 TEST_F(Clip, NearPlaneCutMatchesPerspectiveCorrectEvaluation) {
   // glFrustum(-1,1,-1,1,1,10); eye-space vertices A, B beyond the near plane and C between the
   // eye and the near plane (z = -0.5): the near plane cuts the triangle.
@@ -137,51 +189,30 @@ TEST_F(Clip, NearPlaneCutMatchesPerspectiveCorrectEvaluation) {
   glMatrixMode(GL_MODELVIEW);
   const double eye[3][3] = {{-1.5, -1.5, -2.0}, {2.4, -1.8, -3.0}, {0.1, 0.3, -0.5}};
   const double col[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  HomTriangle t{};
-  const double n = 1, f = 10;
-  for (int i = 0; i < 3; ++i) {
-    t.V[i][0] = eye[i][0];
-    t.V[i][1] = eye[i][1];
-    t.V[i][2] = -(f + n) / (f - n) * eye[i][2] - 2 * f * n / (f - n);
-    t.V[i][3] = -eye[i][2];
-    for (int c = 0; c < 3; ++c) t.C[i][c] = col[i][c];
-  }
-  glEnable(GL_DEPTH_TEST);  // so depth is written (LESS against the cleared 1.0 always passes)
-  gl_compatResetStats();
-  glBegin(GL_TRIANGLES);
-  for (int i = 0; i < 3; ++i) {
-    glColor3dv(col[i]);
-    glVertex3dv(eye[i]);
-  }
-  glEnd();
-  const GLCompatStats s = gltest::stats();
-  EXPECT_EQ(s.trianglesClipped, 1u);
-  EXPECT_GE(s.trianglesRasterized, 2u);  // the cut quadrilateral is two triangles
+  EXPECT_GT(drawAndCompare(ctx, W, H, eye, col, -1.0), 50);  // pixels next to the cut were judged
+}
 
-  const auto img = ctx.read();
-  const Comparison r = compare(t, img, W, H);
-  EXPECT_EQ(r.coverageErrors, 0);
-  EXPECT_EQ(r.colourErrors, 0) << "max difference " << r.maxColourDiff;
-  EXPECT_GT(r.judgedIn, 1000);
+TEST_F(Clip, FarPlaneCutMatchesPerspectiveCorrectEvaluation) {
+  glMatrixMode(GL_PROJECTION);
+  glFrustum(-1, 1, -1, 1, 1, 10);
+  glMatrixMode(GL_MODELVIEW);
+  const double eye[3][3] = {{-1, -1, -3}, {1.5, -1, -4}, {0.5, 8, -16}};  // C beyond the far plane
+  const double col[3][3] = {{1, 1, 0}, {0, 1, 1}, {1, 0, 1}};
+  EXPECT_GT(drawAndCompare(ctx, W, H, eye, col, 1.0), 50);
+}
 
-  // The pixels near the cut (reference depth within 0.05 of the near plane) were checked, and
-  // their depth is the exact depth of the unclipped triangle there.
-  std::vector<float> depth(size_t(W) * H, -1.0f);
-  glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
-  int nearCut = 0, depthErrors = 0;
-  double maxDepthDiff = 0;
-  for (int py = 0; py < H; ++py)
-    for (int px = 0; px < W; ++px) {
-      if (img[size_t(py) * W + size_t(px)] == 0) continue;
-      const Eval e = t.at((px + 0.5) * 2.0 / W - 1.0, (py + 0.5) * 2.0 / H - 1.0);
-      const double zw = (e.zNdc + 1) / 2;
-      const double diff = std::fabs(depth[size_t(py) * W + size_t(px)] - zw);
-      maxDepthDiff = std::max(maxDepthDiff, diff);
-      depthErrors += diff > 1e-5;
-      nearCut += e.zNdc < -1 + 0.1;
-    }
-  EXPECT_GT(nearCut, 50);
-  EXPECT_EQ(depthErrors, 0) << "max depth difference " << maxDepthDiff;
+TEST_F(Clip, SideAndNearPlaneCutsUnderARotatedView) {
+  // One vertex far off to the left, one in front of the near plane; the view is turned, so
+  // the cut points are at arbitrary clip coordinates.
+  glMatrixMode(GL_PROJECTION);
+  gluPerspective(70, 1, 0.5, 30);
+  glMatrixMode(GL_MODELVIEW);
+  glRotated(25, 0, 1, 0);
+  glRotated(-10, 1, 0, 0);
+  const double obj[3][3] = {{-9, -1, -3}, {1.5, -1.2, -2.5}, {0.3, 0.8, -0.2}};
+  const double col[3][3] = {{0.9, 0.1, 0.2}, {0.1, 0.8, 0.3}, {0.2, 0.3, 1.0}};
+  // (Near 0.5, far 30: NDC depth rises from -1 to -0.5 within 0.17 of the near plane.)
+  EXPECT_GT(drawAndCompare(ctx, W, H, obj, col, -1.0, 0.5), 50);
 }
 
 TEST_F(Clip, HugeCoordinatesMatchAnalyticCoverage) {
