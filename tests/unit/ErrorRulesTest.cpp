@@ -143,6 +143,52 @@ TEST_F(ErrorRules, InvalidEnumsOfEnableAndQueries) {
   EXPECT_NO_GL_ERROR();
 }
 
+TEST_F(ErrorRules, InvalidEnumsOfClipPlanesAndBuffers) {
+  const GLint maxPlanes = geti(GL_MAX_CLIP_PLANES)[0];
+  EXPECT_GE(maxPlanes, 6);
+  const GLdouble eq[4] = {1, 2, 3, 4};
+  const GLenum past = GLenum(GL_CLIP_PLANE0 + maxPlanes);
+  glClipPlane(GLenum(GL_CLIP_PLANE0 + maxPlanes - 1), eq);  // the last one exists
+  EXPECT_NO_GL_ERROR();
+  glClipPlane(past, eq);
+  EXPECT_GL_ERROR(GL_INVALID_ENUM);
+  glEnable(past);
+  EXPECT_GL_ERROR(GL_INVALID_ENUM);
+  EXPECT_EQ(glIsEnabled(past), GL_FALSE);
+  EXPECT_GL_ERROR(GL_INVALID_ENUM);
+  GLdouble back[4] = {7, 7, 7, 7};
+  glGetClipPlane(past, back);
+  EXPECT_GL_ERROR(GL_INVALID_ENUM);
+  EXPECT_EQ(back[0], 7.0);
+  glGetClipPlane(GLenum(GL_CLIP_PLANE0 + maxPlanes - 1), back);
+  EXPECT_EQ(back[3], 4.0);  // identity modelview: stored as given
+
+  // An existing buffer name that this single-buffered, aux-less context lacks is an
+  // operation error; a name that is no buffer at all is an enum error (§4.2.1).
+  expectRejected("glDrawBuffer(GL_AUX0)", GL_INVALID_OPERATION, [] { glDrawBuffer(GL_AUX0); },
+                 [] { return geti(GL_DRAW_BUFFER); });
+  expectRejected("glDrawBuffer(bogus)", GL_INVALID_ENUM, [] { glDrawBuffer(0x1234); },
+                 [] { return geti(GL_DRAW_BUFFER); });
+  expectRejected("glReadBuffer(bogus)", GL_INVALID_ENUM, [] { glReadBuffer(0x1234); },
+                 [] { return geti(GL_READ_BUFFER); });
+}
+
+TEST_F(ErrorRules, SingleBufferedDefaultsToTheFrontBuffer) {
+  // GL 1.5 §4.2.1 / §4.3.3: DRAW_BUFFER and READ_BUFFER start as BACK only if there is a back
+  // buffer. OSMesa contexts are single-buffered (GL_DOUBLEBUFFER false), and Mesa reports FRONT.
+  GLboolean db = GL_TRUE;
+  glGetBooleanv(GL_DOUBLEBUFFER, &db);
+  EXPECT_EQ(db, GL_FALSE);
+  EXPECT_EQ(geti(GL_DRAW_BUFFER)[0], GL_FRONT);
+  EXPECT_EQ(geti(GL_READ_BUFFER)[0], GL_FRONT);
+  // BACK is accepted anyway and reads back as set, as on Mesa (SPEC_NOTES 0).
+  glDrawBuffer(GL_BACK);
+  glReadBuffer(GL_BACK);
+  EXPECT_NO_GL_ERROR();
+  EXPECT_EQ(geti(GL_DRAW_BUFFER)[0], GL_BACK);
+  EXPECT_EQ(geti(GL_READ_BUFFER)[0], GL_BACK);
+}
+
 TEST_F(ErrorRules, InvalidEnumsOfReadPixels) {
   std::vector<uint8_t> out(32 * 32 * 4, 0x5A);
   glReadPixels(0, 0, 4, 4, 0x1234, GL_UNSIGNED_BYTE, out.data());
@@ -267,6 +313,7 @@ TEST_F(ErrorRules, CommandsBetweenBeginAndEnd) {
   };
   GLint iv[4] = {-3, -3, -3, -3};
   std::vector<uint8_t> rp(16, 0x5A);
+  const GLint drawBuffer = geti(GL_DRAW_BUFFER)[0], readBuffer = geti(GL_READ_BUFFER)[0];
   const Case cases[] = {
       {"glClear", [] { glClear(GL_COLOR_BUFFER_BIT); }},
       {"glMatrixMode", [] { glMatrixMode(GL_PROJECTION); }},
@@ -286,6 +333,43 @@ TEST_F(ErrorRules, CommandsBetweenBeginAndEnd) {
       {"glFinish", [] { glFinish(); }},
       {"glBegin", [] { glBegin(GL_TRIANGLES); }},
       {"glRectf", [] { glRectf(0, 0, 32, 32); }},
+      {"glColorMask", [] { glColorMask(0, 0, 0, 0); }},
+      {"glDepthMask", [] { glDepthMask(GL_FALSE); }},
+      {"glDepthRange", [] { glDepthRange(0.25, 0.5); }},
+      {"glClipPlane", [] {
+         const GLdouble eq[4] = {1, 0, 0, 0};
+         glClipPlane(GL_CLIP_PLANE0, eq);
+       }},
+      {"glGetClipPlane", [] {
+         GLdouble eq[4];
+         glGetClipPlane(GL_CLIP_PLANE0, eq);
+       }},
+      {"glHint", [] { glHint(GL_FOG_HINT, GL_NICEST); }},
+      {"glScissor", [] { glScissor(1, 1, 2, 2); }},
+      {"glClearColor", [] { glClearColor(1, 0, 1, 1); }},
+      {"glClearDepth", [] { glClearDepth(0.5); }},
+      {"glCullFace", [] { glCullFace(GL_FRONT); }},
+      {"glFrontFace", [] { glFrontFace(GL_CW); }},
+      {"glPolygonMode", [] { glPolygonMode(GL_FRONT_AND_BACK, GL_LINE); }},
+      {"glDisable", [] { glDisable(GL_DITHER); }},
+      {"glLoadMatrixf", [] {
+         const GLfloat m[16] = {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1};
+         glLoadMatrixf(m);
+       }},
+      {"glMultTransposeMatrixd", [] {
+         const GLdouble m[16] = {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1};
+         glMultTransposeMatrixd(m);
+       }},
+      {"glRotatef", [] { glRotatef(90, 0, 0, 1); }},
+      {"glFrustum", [] { glFrustum(-1, 1, -1, 1, 1, 2); }},
+      {"glGetFloatv", [] {
+         GLfloat f[16] = {};
+         glGetFloatv(GL_MODELVIEW_MATRIX, f);
+       }},
+      {"glGetString", [] { EXPECT_EQ(glGetString(GL_VENDOR), nullptr); }},
+      {"glFlush", [] { glFlush(); }},
+      {"glDrawBuffer", [] { glDrawBuffer(GL_FRONT_AND_BACK); }},
+      {"glReadBuffer", [] { glReadBuffer(GL_LEFT); }},
   };
   for (const Case& c : cases) {
     glBegin(GL_TRIANGLES);
@@ -304,8 +388,23 @@ TEST_F(ErrorRules, CommandsBetweenBeginAndEnd) {
   EXPECT_EQ(geti(GL_SHADE_MODEL)[0], GL_SMOOTH);
   EXPECT_EQ(geti(GL_PACK_ALIGNMENT)[0], 4);
   EXPECT_FALSE(glIsEnabled(GL_DEPTH_TEST));
-  const auto mv = getf(GL_MODELVIEW_MATRIX);
-  EXPECT_EQ(mv[12], 0.0f);
+  EXPECT_TRUE(glIsEnabled(GL_DITHER));
+  EXPECT_EQ(getf(GL_MODELVIEW_MATRIX), (std::array<GLfloat, 16>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}));
+  EXPECT_EQ(geti(GL_COLOR_WRITEMASK), (std::array<GLint, 4>{1, 1, 1, 1}));
+  EXPECT_EQ(geti(GL_DEPTH_WRITEMASK)[0], 1);
+  EXPECT_EQ(getf(GL_DEPTH_RANGE)[1], 1.0f);
+  EXPECT_EQ(geti(GL_FOG_HINT)[0], GL_DONT_CARE);
+  EXPECT_EQ(geti(GL_SCISSOR_BOX), (std::array<GLint, 4>{0, 0, 32, 32}));
+  EXPECT_EQ(getf(GL_COLOR_CLEAR_VALUE)[1], 1.0f);  // still the yellow set before
+  EXPECT_EQ(getf(GL_DEPTH_CLEAR_VALUE)[0], 1.0f);
+  EXPECT_EQ(geti(GL_CULL_FACE_MODE)[0], GL_BACK);
+  EXPECT_EQ(geti(GL_FRONT_FACE)[0], GL_CCW);
+  EXPECT_EQ(geti(GL_POLYGON_MODE)[0], GL_FILL);
+  EXPECT_EQ(geti(GL_DRAW_BUFFER)[0], drawBuffer);
+  EXPECT_EQ(geti(GL_READ_BUFFER)[0], readBuffer);
+  GLdouble eq[4] = {9, 9, 9, 9};
+  glGetClipPlane(GL_CLIP_PLANE0, eq);
+  EXPECT_EQ(eq[0], 0.0);
   for (uint32_t p : ctx.read()) ASSERT_EQ(p, gltest::rgba(0, 0, 255)) << "a command inside glBegin/glEnd drew or cleared";
   // Per-vertex commands are allowed (§2.6.3) and record nothing.
   glBegin(GL_TRIANGLES);
