@@ -113,11 +113,12 @@ Comparison compare(const HomTriangle& t, const std::vector<uint32_t>& img, int w
   return r;
 }
 
-class Clip : public ::testing::Test {
+class Clip : public ::testing::TestWithParam<GLCompatProfile> {
  protected:
   static constexpr int W = 128, H = 128;
   void SetUp() override {
     ASSERT_TRUE(ctx.ok());
+    gl_compatSetProfile(GetParam());
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
@@ -181,7 +182,7 @@ int drawAndCompare(const Context& ctx, int w, int h, const double obj[3][3], con
   return nearCut;
 }
 
-TEST_F(Clip, NearPlaneCutMatchesPerspectiveCorrectEvaluation) {
+TEST_P(Clip, NearPlaneCutMatchesPerspectiveCorrectEvaluation) {
   // glFrustum(-1,1,-1,1,1,10); eye-space vertices A, B beyond the near plane and C between the
   // eye and the near plane (z = -0.5): the near plane cuts the triangle.
   glMatrixMode(GL_PROJECTION);
@@ -192,7 +193,7 @@ TEST_F(Clip, NearPlaneCutMatchesPerspectiveCorrectEvaluation) {
   EXPECT_GT(drawAndCompare(ctx, W, H, eye, col, -1.0), 50);  // pixels next to the cut were judged
 }
 
-TEST_F(Clip, FarPlaneCutMatchesPerspectiveCorrectEvaluation) {
+TEST_P(Clip, FarPlaneCutMatchesPerspectiveCorrectEvaluation) {
   glMatrixMode(GL_PROJECTION);
   glFrustum(-1, 1, -1, 1, 1, 10);
   glMatrixMode(GL_MODELVIEW);
@@ -201,7 +202,7 @@ TEST_F(Clip, FarPlaneCutMatchesPerspectiveCorrectEvaluation) {
   EXPECT_GT(drawAndCompare(ctx, W, H, eye, col, 1.0), 50);
 }
 
-TEST_F(Clip, SideAndNearPlaneCutsUnderARotatedView) {
+TEST_P(Clip, SideAndNearPlaneCutsUnderARotatedView) {
   // One vertex far off to the left, one in front of the near plane; the view is turned, so
   // the cut points are at arbitrary clip coordinates.
   glMatrixMode(GL_PROJECTION);
@@ -215,7 +216,7 @@ TEST_F(Clip, SideAndNearPlaneCutsUnderARotatedView) {
   EXPECT_GT(drawAndCompare(ctx, W, H, obj, col, -1.0, 0.5), 50);
 }
 
-TEST_F(Clip, HugeCoordinatesMatchAnalyticCoverage) {
+TEST_P(Clip, HugeCoordinatesMatchAnalyticCoverage) {
   // Identity matrices: vertices are clip coordinates. Base corners at x = ±1e6, apex (0, 0.5):
   // inside the viewport the edges to the apex are 1e-6 from horizontal, so rows whose centre
   // lies in y_ndc (-0.5, 0.5) are drawn, full width: rows 32..95.
@@ -236,7 +237,7 @@ TEST_F(Clip, HugeCoordinatesMatchAnalyticCoverage) {
   EXPECT_EQ(r.colourErrors, 0) << "max difference " << r.maxColourDiff;
 }
 
-TEST_F(Clip, VertexBehindTheEyeMatchesAnalyticCoverage) {
+TEST_P(Clip, VertexBehindTheEyeMatchesAnalyticCoverage) {
   // V2 has w = -1. The visible part of the homogeneous triangle projects to the region above
   // y = -0.5 and above the rays y = -x - 1 and y = x - 1 (in NDC): an unbounded region, which
   // the clipper must cut to the viewport without wrapping through infinity.
@@ -260,7 +261,7 @@ TEST_F(Clip, VertexBehindTheEyeMatchesAnalyticCoverage) {
   EXPECT_EQ(gltest::stats().trianglesDegenerate, 0u);
 }
 
-TEST_F(Clip, VertexBehindTheEyeWithHugeBase) {
+TEST_P(Clip, VertexBehindTheEyeWithHugeBase) {
   // w < 0 at the apex and base corners at ±1e6: everything above y_ndc = -0.5 (rows 32..127).
   const HomTriangle t{{{-1e6, -0.5, 0, 1}, {1e6, -0.5, 0, 1}, {0, 1, 0, -1}}, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
   t.draw();
@@ -279,7 +280,7 @@ TEST_F(Clip, VertexBehindTheEyeWithHugeBase) {
   EXPECT_EQ(r.colourErrors, 0) << "max difference " << r.maxColourDiff;
 }
 
-TEST_F(Clip, ExtremeFiniteCoordinatesDoNotCrashOrStray) {
+TEST_P(Clip, ExtremeFiniteCoordinatesDoNotCrashOrStray) {
   // ±FLT_MAX: the clipper's differences overflow to infinity. Whatever it then decides, it must
   // not crash, write outside the buffer, or draw outside the triangle's analytic coverage.
   const float big = FLT_MAX;
@@ -298,7 +299,7 @@ TEST_F(Clip, ExtremeFiniteCoordinatesDoNotCrashOrStray) {
   EXPECT_EQ(stray, 0);
 }
 
-TEST_F(Clip, NanAndInfVerticesDiscardThePrimitive) {
+TEST_P(Clip, NanAndInfVerticesDiscardThePrimitive) {
   gltest::windowOrtho(W, H);
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   const float bad[][4] = {{nan, 10, 0, 1}, {10, inf, 0, 1}, {10, 10, -inf, 1}, {10, 10, 0, nan},
@@ -357,7 +358,7 @@ TEST_F(Clip, NanAndInfVerticesDiscardThePrimitive) {
   EXPECT_TRUE(ctx.guardsIntact());
 }
 
-TEST_F(Clip, NanColourDoesNotAffectCoverage) {
+TEST_P(Clip, NanColourDoesNotAffectCoverage) {
   gltest::windowOrtho(W, H);
   glBegin(GL_TRIANGLES);
   glColor4f(std::numeric_limits<float>::quiet_NaN(), 1, 0, 1);
@@ -372,11 +373,12 @@ TEST_F(Clip, NanColourDoesNotAffectCoverage) {
   EXPECT_TRUE(ctx.guardsIntact());
 }
 
-class UserClip : public ::testing::Test {
+class UserClip : public ::testing::TestWithParam<GLCompatProfile> {
  protected:
   static constexpr int W = 64, H = 64;
   void SetUp() override {
     ASSERT_TRUE(ctx.ok());
+    gl_compatSetProfile(GetParam());
     gltest::windowOrtho(W, H);
     glClear(GL_COLOR_BUFFER_BIT);
   }
@@ -403,7 +405,7 @@ class UserClip : public ::testing::Test {
   Context ctx{W, H};
 };
 
-TEST_F(UserClip, PlaneHalvesAQuadExactly) {
+TEST_P(UserClip, PlaneHalvesAQuadExactly) {
   const GLdouble right[4] = {1, 0, 0, -32};  // keep x >= 32
   glClipPlane(GL_CLIP_PLANE0, right);
   glEnable(GL_CLIP_PLANE0);
@@ -422,7 +424,7 @@ TEST_F(UserClip, PlaneHalvesAQuadExactly) {
   expectRect(8, 8, 56, 56, rgba(0, 0, 255));
 }
 
-TEST_F(UserClip, DiagonalPlaneAndItsOppositeShareTheCutOnce) {
+TEST_P(UserClip, DiagonalPlaneAndItsOppositeShareTheCutOnce) {
   // x + y >= 64 and x + y <= 64: the cut runs through pixel centres (x + y + 1 = 64); each is
   // drawn by exactly one half, and the halves tile the quad.
   const GLdouble a[4] = {1, 1, 0, -64}, b[4] = {-1, -1, 0, 64};
@@ -450,7 +452,7 @@ TEST_F(UserClip, DiagonalPlaneAndItsOppositeShareTheCutOnce) {
   EXPECT_EQ(wrongSide, 0);
 }
 
-TEST_F(UserClip, PlaneIsFixedInEyeSpaceWhenSpecified) {
+TEST_P(UserClip, PlaneIsFixedInEyeSpaceWhenSpecified) {
   // Specified under a translation by 10: x_obj >= 22 there is x_eye >= 32; drawing later under
   // the identity keeps x >= 32.
   glPushMatrix();
@@ -467,7 +469,7 @@ TEST_F(UserClip, PlaneIsFixedInEyeSpaceWhenSpecified) {
   expectRect(32, 8, 56, 56, rgba(255, 255, 0));
 }
 
-TEST_F(UserClip, TwoPlanesAndFractionalCuts) {
+TEST_P(UserClip, TwoPlanesAndFractionalCuts) {
   const GLdouble px[4] = {1, 0, 0, -32.75}, py[4] = {0, 1, 0, -40.25};
   glClipPlane(GL_CLIP_PLANE0, px);
   glClipPlane(GL_CLIP_PLANE5, py);
@@ -483,5 +485,9 @@ TEST_F(UserClip, TwoPlanesAndFractionalCuts) {
   quad(rgba(255, 0, 255));
   expectRect(0, 0, 0, 0, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Profiles, Clip, gltest::kProfiles, gltest::profileName);
+
+INSTANTIATE_TEST_SUITE_P(Profiles, UserClip, gltest::kProfiles, gltest::profileName);
 
 }  // namespace

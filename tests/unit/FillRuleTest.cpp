@@ -22,10 +22,11 @@ using gltest::rgba;
 constexpr int W = 64, H = 64;
 const uint32_t kRed = rgba(255, 0, 0), kGreen = rgba(0, 255, 0), kBlue = rgba(0, 0, 255);
 
-class FillRule : public ::testing::Test {
+class FillRule : public ::testing::TestWithParam<GLCompatProfile> {
  protected:
   void SetUp() override {
     ASSERT_TRUE(ctx.ok());
+    gl_compatSetProfile(GetParam());
     gltest::windowOrtho(W, H);
     glShadeModel(GL_FLAT);
     glClearColor(0, 0, 0, 0);
@@ -63,7 +64,7 @@ class FillRule : public ::testing::Test {
   Context ctx{W, H};
 };
 
-TEST_F(FillRule, SquareOnPixelCentresTakesLeftAndBottomEdges) {
+TEST_P(FillRule, SquareOnPixelCentresTakesLeftAndBottomEdges) {
   // Corners at centres (10.5,10.5)-(20.5,20.5): the centres on the left (x = 10.5) and bottom
   // (y = 10.5) edges are in, those on the right (x = 20.5) and top (y = 20.5) edges are out.
   tri(kRed, 10.5, 10.5, 20.5, 10.5, 20.5, 20.5);
@@ -85,7 +86,7 @@ TEST_F(FillRule, SquareOnPixelCentresTakesLeftAndBottomEdges) {
   expectRect(ctx.read(), 10, 10, 20, 20, kBlue);
 }
 
-TEST_F(FillRule, SquareOnIntegerCornersCoversExactlyItsPixels) {
+TEST_P(FillRule, SquareOnIntegerCornersCoversExactlyItsPixels) {
   tri(kRed, 10, 10, 20, 10, 20, 20);
   tri(kRed, 10, 10, 20, 20, 10, 20);
   const auto img = ctx.read();
@@ -93,14 +94,14 @@ TEST_F(FillRule, SquareOnIntegerCornersCoversExactlyItsPixels) {
   EXPECT_EQ(count(img, kRed), 100);
 }
 
-TEST_F(FillRule, WindingDoesNotChangeCoverage) {
+TEST_P(FillRule, WindingDoesNotChangeCoverage) {
   // Clockwise vertex order (no culling): the same pixels, ties resolved the same way.
   tri(kRed, 10.5, 10.5, 20.5, 20.5, 20.5, 10.5);
   tri(kRed, 10.5, 10.5, 10.5, 20.5, 20.5, 20.5);
   expectRect(ctx.read(), 10, 10, 20, 20, kRed);
 }
 
-TEST_F(FillRule, CentreOnSharedDiagonalBelongsToExactlyOneTriangle) {
+TEST_P(FillRule, CentreOnSharedDiagonalBelongsToExactlyOneTriangle) {
   // Diagonal of slope +1 through the centres (10.5+i, 10.5+i): it is the left edge of the
   // lower-right triangle (red), which takes them; it is the right edge of the upper-left one.
   tri(kRed, 10.5, 10.5, 20.5, 10.5, 20.5, 20.5);
@@ -128,7 +129,7 @@ TEST_F(FillRule, CentreOnSharedDiagonalBelongsToExactlyOneTriangle) {
   EXPECT_EQ(count(img, kRed) + count(img, kBlue), 100);
 }
 
-TEST_F(FillRule, SharedEdgeOfAnySlopeIsDrawnOnce) {
+TEST_P(FillRule, SharedEdgeOfAnySlopeIsDrawnOnce) {
   // Two triangles sharing the edge (5.5,3.5)-(45.5,23.5), which passes through a pixel centre
   // every 2 pixels: drawn separately, their pixel sets are disjoint; together they cover the
   // union exactly once.
@@ -156,7 +157,7 @@ TEST_F(FillRule, SharedEdgeOfAnySlopeIsDrawnOnce) {
   EXPECT_EQ(onEdge, 20);
 }
 
-TEST_F(FillRule, SliversThinnerThanASubpixelDrawNothing) {
+TEST_P(FillRule, SliversThinnerThanASubpixelDrawNothing) {
   gl_compatResetStats();
   // Heights 0.001 and 0.0015 px: every vertex snaps to the row y = 10.5, so the triangle has
   // zero area on the 1/256 lattice and is dropped, although unsnapped it contains the centres
@@ -171,7 +172,7 @@ TEST_F(FillRule, SliversThinnerThanASubpixelDrawNothing) {
   EXPECT_EQ(s.fragmentsShaded, 0u);
 }
 
-TEST_F(FillRule, OneSubpixelWideSliverCoversItsLeftEdgeCentres) {
+TEST_P(FillRule, OneSubpixelWideSliverCoversItsLeftEdgeCentres) {
   // (10.5,10.5), (10.5+1/256,10.5), (10.5,30.5): the left edge x = 10.5 is in, so column 10
   // rows 10..29 are covered; the apex (10.5,30.5) lies on the right edge and is out.
   tri(kRed, 10.5, 10.5, 10.5 + 1.0 / 256, 10.5, 10.5, 30.5);
@@ -180,7 +181,7 @@ TEST_F(FillRule, OneSubpixelWideSliverCoversItsLeftEdgeCentres) {
   EXPECT_EQ(count(img, kRed), 20);
 }
 
-TEST_F(FillRule, SnappingRoundsToTheNearestSubpixel) {
+TEST_P(FillRule, SnappingRoundsToTheNearestSubpixel) {
   // A left edge 0.0015 px right of the centres x = 10.5 snaps back onto them (in); one
   // 0.0025 px right snaps to 10.5 + 1/256 (out). Bottom edges likewise.
   tri(kRed, 10.5015, 10.5015, 20, 10.5015, 20, 20);
@@ -192,7 +193,7 @@ TEST_F(FillRule, SnappingRoundsToTheNearestSubpixel) {
   expectRect(ctx.read(), 11, 11, 20, 20, kRed);
 }
 
-TEST_F(FillRule, VertexOnPixelCentre) {
+TEST_P(FillRule, VertexOnPixelCentre) {
   // Right angle at the centre (10.5,10.5): on the bottom and left edges, so in. The vertices
   // (30.5,10.5) and (10.5,30.5) lie on the hypotenuse, a right edge: out. Row 10 + j covers
   // columns 10 .. 29 - j: 20 + 19 + ... + 1 = 210 pixels.
@@ -234,7 +235,7 @@ TEST_F(FillRule, VertexOnPixelCentre) {
   EXPECT_EQ(count(img, kBlue), 110);
 }
 
-TEST_F(FillRule, TopAndRightEdgesAreExcluded) {
+TEST_P(FillRule, TopAndRightEdgesAreExcluded) {
   // A triangle whose top edge (y = 40.5) and right edge (x = 40.5) both pass through centres:
   // (40.5,20.5), (40.5,40.5), (20.5,40.5). Neither edge's centres are drawn; the third edge
   // (from (20.5,40.5) down to (40.5,20.5)) is its bottom-left edge and takes its centres.
@@ -250,7 +251,7 @@ TEST_F(FillRule, TopAndRightEdgesAreExcluded) {
   EXPECT_EQ(count(img, kRed), 190);
 }
 
-TEST_F(FillRule, HorizontalEdgesBottomInTopOut) {
+TEST_P(FillRule, HorizontalEdgesBottomInTopOut) {
   // Two triangles stacked on a horizontal edge through the centres y = 30.5: the upper one
   // (for which it is the bottom edge) owns the row.
   tri(kRed, 10.5, 20.5, 40.5, 30.5, 10.5, 30.5);    // below: the edge is its top
@@ -280,7 +281,7 @@ bool oracleCovers(const int64_t X[3], const int64_t Y[3], int px, int py) {
   return true;
 }
 
-TEST_F(FillRule, RandomLatticeTrianglesMatchTheExactRule) {
+TEST_P(FillRule, RandomLatticeTrianglesMatchTheExactRule) {
   // Vertices on the 1/256 grid (snapping is then exact), half of them on pixel centres or
   // integer corners so ties are frequent; both windings.
   gltest::Rng rng(2024);
@@ -323,5 +324,7 @@ TEST_F(FillRule, RandomLatticeTrianglesMatchTheExactRule) {
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(tiesSeen, 100);
 }
+
+INSTANTIATE_TEST_SUITE_P(Profiles, FillRule, gltest::kProfiles, gltest::profileName);
 
 }  // namespace

@@ -7,10 +7,12 @@
 #include <GL/glu.h>
 #include <GL/osmesa.h>
 #include <gl_compat.h>
+#include <gtest/gtest.h>
 
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace gltest {
@@ -113,5 +115,16 @@ class Rng {
  private:
   uint64_t s_;
 };
+
+}  // namespace gltest
+
+namespace gltest {
+
+// The two numerics profiles (gl_compat.h), for value-parameterised tests: both must follow the
+// same GL rules; only rounding details may differ.
+inline const auto kProfiles = ::testing::Values(GL_COMPAT_PROFILE_EXACT, GL_COMPAT_PROFILE_LLVMPIPE);
+inline std::string profileName(const ::testing::TestParamInfo<GLCompatProfile>& i) {
+  return i.param == GL_COMPAT_PROFILE_EXACT ? "exact" : "llvmpipe";
+}
 
 }  // namespace gltest

@@ -139,11 +139,13 @@ struct Frame {
   GLCompatStats stats{};
 };
 
-Frame render(const char* generic) {
+Frame render(const char* generic, GLCompatProfile profile) {
   auto ctx = makeContext(generic);
   EXPECT_TRUE(ctx->ok());
   Frame f;
   if (!ctx->ok()) return f;
+  gl_compatSetProfile(profile);
+  EXPECT_EQ(gl_compatGetProfile(), profile);
   gl_compatResetStats();
   scene();
   f.stats = gltest::stats();
@@ -157,9 +159,11 @@ Frame render(const char* generic) {
   return f;
 }
 
-TEST(GenericPath, BitIdenticalToSpecialisedPaths) {
-  const Frame special = render(nullptr);
-  const Frame generic = render("1");
+class GenericPathProfiles : public ::testing::TestWithParam<GLCompatProfile> {};
+
+TEST_P(GenericPathProfiles, BitIdenticalToSpecialisedPaths) {
+  const Frame special = render(nullptr, GetParam());
+  const Frame generic = render("1", GetParam());
   ASSERT_EQ(special.colour.size(), size_t(W) * H);
   ASSERT_EQ(generic.colour.size(), size_t(W) * H);
   int colourDiffs = 0, depthDiffs = 0;
@@ -186,6 +190,26 @@ TEST(GenericPath, BitIdenticalToSpecialisedPaths) {
   EXPECT_GT(generic.stats.genericPathDraws, 0u);
   EXPECT_GT(special.stats.genericPathDraws, 0u);  // GREATER, masks... have no specialisation
   EXPECT_LT(special.stats.genericPathDraws, generic.stats.genericPathDraws);
+}
+
+INSTANTIATE_TEST_SUITE_P(Profiles, GenericPathProfiles,
+                         ::testing::Values(GL_COMPAT_PROFILE_EXACT, GL_COMPAT_PROFILE_LLVMPIPE),
+                         [](const ::testing::TestParamInfo<GLCompatProfile>& i) {
+                           return std::string(i.param == GL_COMPAT_PROFILE_EXACT ? "exact" : "llvmpipe");
+                         });
+
+TEST(GenericPath, ProfilesDrawTheSameSceneAlike) {
+  // Not bit-identical by design, but the two numerics profiles must agree to a unorm step on
+  // untextured colour (SPEC_NOTES "Suggested tolerance policy": ±1 for flat or untextured).
+  const Frame exact = render(nullptr, GL_COMPAT_PROFILE_EXACT);
+  const Frame llvm = render(nullptr, GL_COMPAT_PROFILE_LLVMPIPE);
+  ASSERT_EQ(exact.colour.size(), llvm.colour.size());
+  int far = 0;
+  for (size_t i = 0; i < exact.colour.size(); ++i)
+    for (int c = 0; c < 4; ++c)
+      far += std::abs(int(gltest::channel(exact.colour[i], c)) - int(gltest::channel(llvm.colour[i], c))) > 1;
+  // Coverage is the same rule in both; a few pixels may differ where depth ties decide.
+  EXPECT_LT(far, int(exact.colour.size() / 500));  // measured: 0
 }
 
 // Draws a smooth, depth-LESS, full-colour-mask mesh (a specialised key), orthographic and

@@ -19,10 +19,11 @@ using gltest::Context;
 
 constexpr int W = 67, H = 45;  // odd sizes: quads on the top and right borders are partial
 
-class Stats : public ::testing::Test {
+class Stats : public ::testing::TestWithParam<GLCompatProfile> {
  protected:
   void SetUp() override {
     ASSERT_TRUE(ctx.ok());
+    gl_compatSetProfile(GetParam());
     gltest::windowOrtho(W, H);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -57,7 +58,7 @@ class Stats : public ::testing::Test {
   Context ctx{W, H};
 };
 
-TEST_F(Stats, DepthTestOffRunsNoDepthTest) {
+TEST_P(Stats, DepthTestOffRunsNoDepthTest) {
   fullScreen();
   GLCompatStats s = gltest::stats();
   EXPECT_EQ(s.depthTests, 0u);
@@ -79,10 +80,11 @@ TEST_F(Stats, DepthTestOffRunsNoDepthTest) {
   EXPECT_EQ(gltest::stats().depthTests, 0u);
 }
 
-TEST_F(Stats, DepthTestWithoutDepthBufferRunsNoDepthTest) {
+TEST_P(Stats, DepthTestWithoutDepthBufferRunsNoDepthTest) {
   // §4.1.5: with no depth buffer the test always passes: nothing to read or write.
   Context noDepth(W, H, 0, 0);
   ASSERT_TRUE(noDepth.ok());
+  gl_compatSetProfile(GetParam());
   gltest::windowOrtho(W, H);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_NEVER);
@@ -96,12 +98,15 @@ TEST_F(Stats, DepthTestWithoutDepthBufferRunsNoDepthTest) {
   EXPECT_EQ(n, W * H);
 }
 
-TEST_F(Stats, OrthographicDrawHasNoPerspectiveQuads) {
+TEST_P(Stats, OrthographicDrawHasNoPerspectiveQuads) {
   fullScreen();
   GLCompatStats s = gltest::stats();
   EXPECT_GT(s.quadsShaded, 0u);
   EXPECT_EQ(s.perspectiveQuads, 0u);
-  // All w equal but not 1 (glVertex4 with w = 2 under the same ortho): still affine.
+  // All w equal but not 1 (glVertex4 with w = 2 under the same ortho): affine in the exact
+  // profile. (The llvmpipe profile divides unless every 1/w is exactly 1, because the
+  // reference always divides and x * (1/w) / (1/w) is not always x: Rasterizer.cpp.)
+  if (GetParam() != GL_COMPAT_PROFILE_EXACT) return;
   gl_compatResetStats();
   glBegin(GL_TRIANGLES);
   glColor3f(1, 0, 0);
@@ -116,7 +121,7 @@ TEST_F(Stats, OrthographicDrawHasNoPerspectiveQuads) {
   EXPECT_EQ(s.perspectiveQuads, 0u);
 }
 
-TEST_F(Stats, PerspectiveDrawDividesInEveryQuad) {
+TEST_P(Stats, PerspectiveDrawDividesInEveryQuad) {
   perspective();
   glBegin(GL_TRIANGLES);  // receding into the distance: w from 1.5 to 6
   glColor3f(1, 0, 0);
@@ -131,13 +136,18 @@ TEST_F(Stats, PerspectiveDrawDividesInEveryQuad) {
   EXPECT_EQ(s.perspectiveQuads, s.quadsShaded);
 }
 
-TEST_F(Stats, PerspectiveProjectionOfAScreenParallelTriangleIsAffine) {
-  // Under glFrustum, but every vertex at the same eye depth: equal w, nothing to divide.
+TEST_P(Stats, PerspectiveProjectionOfAScreenParallelTriangleIsAffine) {
+  // Under glFrustum, but every vertex at the same eye depth: equal w (2), nothing to divide
+  // in the exact profile (the llvmpipe profile divides unless w is 1: see above).
   perspective();
   smoothTriangle(-1, -1, 1, -1, 0, 1, -2);
   GLCompatStats s = gltest::stats();
   EXPECT_GT(s.quadsShaded, 0u);
-  EXPECT_EQ(s.perspectiveQuads, 0u);
+  if (GetParam() == GL_COMPAT_PROFILE_EXACT) {
+    EXPECT_EQ(s.perspectiveQuads, 0u);
+  } else {
+    EXPECT_EQ(s.perspectiveQuads, s.quadsShaded);
+  }
   // Flat shading needs no interpolation at all, so not even a receding triangle divides.
   gl_compatResetStats();
   glShadeModel(GL_FLAT);
@@ -152,7 +162,7 @@ TEST_F(Stats, PerspectiveProjectionOfAScreenParallelTriangleIsAffine) {
   EXPECT_EQ(s.perspectiveQuads, 0u);
 }
 
-TEST_F(Stats, CulledTrianglesCountAndProduceNoFragments) {
+TEST_P(Stats, CulledTrianglesCountAndProduceNoFragments) {
   glEnable(GL_CULL_FACE);  // GL_BACK, front = GL_CCW
   smoothTriangle(5, 5, 5, 40, 60, 5);  // clockwise: back-facing
   GLCompatStats s = gltest::stats();
@@ -196,7 +206,7 @@ TEST_F(Stats, CulledTrianglesCountAndProduceNoFragments) {
   EXPECT_EQ(drawn(), 0);
 }
 
-TEST_F(Stats, WhollyOutsideTrianglesAreNotRasterized) {
+TEST_P(Stats, WhollyOutsideTrianglesAreNotRasterized) {
   smoothTriangle(-50, -50, -10, -50, -30, -10);           // left of and below the view
   smoothTriangle(W + 5, 0, W + 50, 0, W + 20, H);         // right of it
   smoothTriangle(0, 0, W, 0, W / 2.0, H / 2.0, 5.0);      // outside the depth range (eye z 5, near -1)
@@ -214,7 +224,7 @@ TEST_F(Stats, WhollyOutsideTrianglesAreNotRasterized) {
   EXPECT_EQ(gltest::stats().trianglesClipped, 1u);
 }
 
-TEST_F(Stats, ScissoredPixelsAreNeverShaded) {
+TEST_P(Stats, ScissoredPixelsAreNeverShaded) {
   glEnable(GL_SCISSOR_TEST);
   glScissor(10, 7, 5, 3);
   fullScreen();
@@ -224,7 +234,7 @@ TEST_F(Stats, ScissoredPixelsAreNeverShaded) {
   EXPECT_EQ(drawn(), 15);
 }
 
-TEST_F(Stats, MaskedOrFailingFragmentsWriteNothing) {
+TEST_P(Stats, MaskedOrFailingFragmentsWriteNothing) {
   // All colour channels masked: fragments are shaded (depth is still written), none written.
   glEnable(GL_DEPTH_TEST);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -255,7 +265,7 @@ TEST_F(Stats, MaskedOrFailingFragmentsWriteNothing) {
   EXPECT_EQ(gltest::stats().fragmentsWritten, 0u);
 }
 
-TEST_F(Stats, HandCountedTriangleAndRectangle) {
+TEST_P(Stats, HandCountedTriangleAndRectangle) {
   // Right triangle (10,10) (20,10) (10,20): centres (10.5+i, 10.5+j) with i + j <= 8 (those
   // with i + j = 9 lie on the hypotenuse, a right edge): 45 pixels.
   smoothTriangle(10, 10, 20, 10, 10, 20);
@@ -289,7 +299,7 @@ TEST_F(Stats, HandCountedTriangleAndRectangle) {
   EXPECT_TRUE(ctx.guardsIntact());
 }
 
-TEST_F(Stats, CountersAccumulateResetAndBelongToTheirContext) {
+TEST_P(Stats, CountersAccumulateResetAndBelongToTheirContext) {
   fullScreen();
   fullScreen();
   GLCompatStats s = gltest::stats();
@@ -312,7 +322,7 @@ TEST_F(Stats, CountersAccumulateResetAndBelongToTheirContext) {
   EXPECT_EQ(std::memcmp(&s, &zero, sizeof s), 0);
 }
 
-TEST_F(Stats, CountersIncludeEverythingDrawnBeforeTheQuery) {
+TEST_P(Stats, CountersIncludeEverythingDrawnBeforeTheQuery) {
   // GL_QUADS are held back to be merged with following quads (Context::flushBatch), but a
   // query must see them, and a reset must not move them into the next measurement — as every
   // query and state change flushes them in GL.
@@ -339,5 +349,7 @@ TEST_F(Stats, CountersIncludeEverythingDrawnBeforeTheQuery) {
   EXPECT_EQ(s.trianglesIn, 0u);
   EXPECT_EQ(s.fragmentsShaded, 0u);
 }
+
+INSTANTIATE_TEST_SUITE_P(Profiles, Stats, gltest::kProfiles, gltest::profileName);
 
 }  // namespace

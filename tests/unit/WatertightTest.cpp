@@ -114,11 +114,12 @@ Mesh jitteredGrid(Rng& rng, int nx, int ny, double x0, double y0, double x1, dou
   return m;
 }
 
-class Watertight : public ::testing::Test {
+class Watertight : public ::testing::TestWithParam<GLCompatProfile> {
  protected:
   void begin(int w, int h) {
     ctx = std::make_unique<Context>(w, h);
     ASSERT_TRUE(ctx->ok());
+    gl_compatSetProfile(GetParam());
     gltest::windowOrtho(w, h);
     glShadeModel(GL_FLAT);
     glEnable(GL_DEPTH_TEST);
@@ -180,7 +181,7 @@ class Watertight : public ::testing::Test {
   std::unique_ptr<Context> ctx;
 };
 
-TEST_F(Watertight, RandomPlanarMeshOfAHundredThousandTriangles) {
+TEST_P(Watertight, RandomPlanarMeshOfAHundredThousandTriangles) {
   begin(512, 512);
   const int rect[4] = {3, 5, 509, 507};
   Rng rng(1);
@@ -206,7 +207,7 @@ TEST_F(Watertight, RandomPlanarMeshOfAHundredThousandTriangles) {
   verify(m, rect);
 }
 
-TEST_F(Watertight, FanOfThinTrianglesAroundAnInteriorPoint) {
+TEST_P(Watertight, FanOfThinTrianglesAroundAnInteriorPoint) {
   const int rect[4] = {2, 3, 254, 253};
   // The centre on a pixel centre (shared by all 20,480 triangles) and at an arbitrary point.
   for (const P2 centre : {P2{128.5, 128.5}, P2{131.37, 117.81}}) {
@@ -247,7 +248,7 @@ TEST_F(Watertight, FanOfThinTrianglesAroundAnInteriorPoint) {
   }
 }
 
-TEST_F(Watertight, TriangleStripsInRows) {
+TEST_P(Watertight, TriangleStripsInRows) {
   begin(512, 512);
   const int rect[4] = {4, 6, 508, 506};
   Rng rng(3);
@@ -285,7 +286,7 @@ TEST_F(Watertight, TriangleStripsInRows) {
   verify(strips, rect);
 }
 
-TEST_F(Watertight, ClippedPerspectiveMeshCoversTheViewportOnce) {
+TEST_P(Watertight, ClippedPerspectiveMeshCoversTheViewportOnce) {
   // A jittered grid on the plane z = 0 over [-4,4]^2, tilted 25° and turned 15°, 3 units in
   // front of the eye: it covers the whole viewport and every triangle near the border is cut
   // by a side plane. Depth varies here, so the test relies on fragmentsShaded alone.
@@ -320,5 +321,7 @@ TEST_F(Watertight, ClippedPerspectiveMeshCoversTheViewportOnce) {
   EXPECT_GT(s.trianglesClipped, 100u);
   EXPECT_TRUE(ctx->guardsIntact());
 }
+
+INSTANTIATE_TEST_SUITE_P(Profiles, Watertight, gltest::kProfiles, gltest::profileName);
 
 }  // namespace
