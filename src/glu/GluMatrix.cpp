@@ -122,7 +122,7 @@ GLAPI GLint GLAPIENTRY gluUnProject(GLdouble winx, GLdouble winy, GLdouble winz,
                                     const GLdouble proj[16], const GLint viewport[4], GLdouble* objx,
                                     GLdouble* objy, GLdouble* objz) {
   GLdouble pm[16], inv[16];
-  multMatrices(model, proj, pm);  // SGI's argument order: the product proj * model
+  multMatrices(proj, model, pm);  // pm = proj * model
   if (!invert(pm, inv)) return GL_FALSE;
   GLdouble in[4] = {(winx - viewport[0]) / viewport[2], (winy - viewport[1]) / viewport[3], winz, 1.0}, out[4];
   for (int i = 0; i < 3; ++i) in[i] = in[i] * 2 - 1;

@@ -94,8 +94,9 @@ struct GLState {
   float clearColor[4] = {0, 0, 0, 0};
   double clearDepth = 1.0;
   GLint clearStencil = 0;
-  GLenum drawBuffer = GL_BACK;  // OSMesa: single-buffered, yet reads back GL_BACK (SPEC_NOTES 0)
-  GLenum readBuffer = GL_BACK;
+  // Single-buffered: FRONT by default; BACK is accepted and read back as set (SPEC_NOTES 0).
+  GLenum drawBuffer = GL_FRONT;
+  GLenum readBuffer = GL_FRONT;
 
   // Pixels (table 6.20)
   PixelStoreModes pack, unpack;

@@ -20,11 +20,13 @@ GLAPI GLCompatProfile GLAPIENTRY gl_compatGetProfile(void) {
 
 GLAPI void GLAPIENTRY gl_compatGetStats(GLCompatStats* out) {
   GLC_CONTEXT_OR_RETURN();
+  ctx->flushVertices();  // held-back quads count as drawn before the query
   if (out) *out = ctx->stats;
 }
 
 GLAPI void GLAPIENTRY gl_compatResetStats(void) {
   GLC_CONTEXT_OR_RETURN();
+  ctx->flushVertices();
   ctx->stats = GLCompatStats{};
 }
 

@@ -219,9 +219,9 @@ GLAPI void GLAPIENTRY glGetIntegerv(GLenum pname, GLint* params) {
   if (!params || !fetch(pname, v)) return;
   for (int i = 0; i < v.n; ++i) {
     if (v.kind == Kind::Normalized) {
-      // §6.1.2: [-1,1] maps linearly onto the full integer range.
-      const double d = std::round(((4294967295.0 * v.v[i]) - 1.0) / 2.0);
-      params[i] = GLint(std::clamp(d, -2147483648.0, 2147483647.0));
+      // §6.1.2 maps [-1,1] linearly onto the integer range; the reference truncates
+      // 2147483647 * v, so 0 reads 0 and 1 reads 2147483647.
+      params[i] = GLint(std::clamp(std::trunc(2147483647.0 * v.v[i]), -2147483647.0, 2147483647.0));
     } else if (v.kind == Kind::Float) {
       params[i] = GLint(std::clamp(std::round(v.v[i]), -2147483648.0, 2147483647.0));
     } else {

@@ -102,7 +102,7 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask) {
     y1 = int(std::min<long long>(y1, (long long)s.scissor[1] + s.scissor[3]));
   }
   if (x0 >= x1 || y0 >= y1) return;
-  if (mask & GL_COLOR_BUFFER_BIT) {
+  if ((mask & GL_COLOR_BUFFER_BIT) && s.drawBuffer != GL_NONE) {
     const uint8_t c[4] = {toUnorm8(s.clearColor[0]), toUnorm8(s.clearColor[1]), toUnorm8(s.clearColor[2]),
                           toUnorm8(s.clearColor[3])};
     uint32_t value, keep = 0;
@@ -140,7 +140,8 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   GLC_CONTEXT_OR_RETURN();
   GLC_OUTSIDE_BEGIN_END();
   const int n = componentsOf(format);
-  if (!n || format == GL_COLOR_INDEX || !knownType(type)) return ctx->recordError(GL_INVALID_ENUM);
+  if (format == GL_COLOR_INDEX && knownType(type)) return ctx->recordError(GL_INVALID_OPERATION);  // RGBA context
+  if (!n || !knownType(type)) return ctx->recordError(GL_INVALID_ENUM);
   if (width < 0 || height < 0) return ctx->recordError(GL_INVALID_VALUE);
   Framebuffer& fb = ctx->fb;
   if (format == GL_DEPTH_COMPONENT && !fb.depthBits) return ctx->recordError(GL_INVALID_OPERATION);

@@ -304,14 +304,16 @@ GLAPI void GLAPIENTRY glDrawBuffer(GLenum buf) {
       return ctx->recordError(GL_INVALID_OPERATION);
     default: return ctx->recordError(GL_INVALID_ENUM);
   }
-  if (buf == GL_NONE) reportMissingOnce("glDrawBuffer(GL_NONE)");
+  ctx->markDirty(kDirtyFragment);  // GL_NONE turns colour writes off
 }
 
 GLAPI void GLAPIENTRY glReadBuffer(GLenum buf) {
   GLC_CONTEXT_OR_RETURN();
   GLC_OUTSIDE_BEGIN_END();
   switch (buf) {
-    case GL_FRONT: case GL_BACK: case GL_LEFT: case GL_FRONT_LEFT: case GL_BACK_LEFT: ctx->st.readBuffer = buf; break;
+    // NONE and FRONT_AND_BACK raise no error on the reference (probed), so they are accepted.
+    case GL_NONE: case GL_FRONT: case GL_BACK: case GL_LEFT: case GL_FRONT_LEFT: case GL_BACK_LEFT:
+    case GL_FRONT_AND_BACK: ctx->st.readBuffer = buf; break;
     case GL_RIGHT: case GL_FRONT_RIGHT: case GL_BACK_RIGHT: case GL_AUX0: case GL_AUX1: case GL_AUX2: case GL_AUX3:
       return ctx->recordError(GL_INVALID_OPERATION);
     default: return ctx->recordError(GL_INVALID_ENUM);
