@@ -22,6 +22,8 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN
 export LSAN_OPTIONS="${LSAN_OPTIONS:-}"
 
 start=$SECONDS
+total_passed=0
+total_failed=0
 summary=()
 failed=0
 fmt() { printf '%dm%02ds' $(($1 / 60)) $(($1 % 60)); }
@@ -55,6 +57,10 @@ tree() {
   local counts
   counts=$(grep -Eo '[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -1)
   [ -n "$counts" ] && summary[-1]+=" [$counts]"
+  if [[ $counts =~ ([0-9]+)\ tests?\ failed\ out\ of\ ([0-9]+) ]]; then
+    total_failed=$((total_failed + BASH_REMATCH[1]))
+    total_passed=$((total_passed + BASH_REMATCH[2] - BASH_REMATCH[1]))
+  fi
   local t
   while read -r t; do summary+=("    failed: $t"); done \
     < <(sed -n '/The following tests FAILED:/,/^[^[:space:]]/s/^[[:space:]]\+[0-9]\+ - //p' "$log")
@@ -72,6 +78,9 @@ echo
 for s in "${summary[@]}"; do echo "  $s"; done
 if ((failed)); then
   echo "test.sh: FAILED after $(fmt $((SECONDS - start)))"
+  # The closing count line, as CI reads it (ctest tests of both builds).
+  echo "test.sh: $total_passed passed, $total_failed failed"
   exit 1
 fi
 echo "test.sh: all passed in $(fmt $((SECONDS - start)))"
+echo "test.sh: $total_passed passed, $total_failed failed"
