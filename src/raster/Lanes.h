@@ -1,10 +1,13 @@
 // src/raster/Lanes.h — the 2x2 quad as four SIMD lanes (Google Highway, static target:
 // SSE2 and up on x86-64). Lane i is pixel (x + (i & 1), y + (i >> 1)). Thin named operations
 // only; no intrinsics elsewhere. Multiply and add stay separate operations (no MulAdd): the
-// build forbids fused multiply-adds so every target rounds alike (DESIGN.md Numerics).
+// build forbids implicit fused multiply-adds so every target rounds alike (DESIGN.md
+// Numerics). Where the llvmpipe profile needs the reference's fused multiply-add, fmaExact
+// says so explicitly and is correctly rounded on every target.
 #pragma once
 #include <hwy/highway.h>
 
+#include <cmath>
 #include <cstdint>
 
 namespace gl_compat::lanes {
@@ -28,6 +31,25 @@ inline F4 laneX(int qx) {
 inline F4 laneY(int qy) {
   alignas(16) const float v[4] = {float(qy), float(qy), float(qy + 1), float(qy + 1)};
   return hn::Load(DF(), v);
+}
+
+// Rows r0 (lanes 0, 1) and r1 (lanes 2, 3), e.g. y-down rows for the llvmpipe profile.
+inline F4 laneRows(int r0, int r1) {
+  alignas(16) const float v[4] = {float(r0), float(r0), float(r1), float(r1)};
+  return hn::Load(DF(), v);
+}
+
+// a*b + c rounded once (IEEE fusedMultiplyAdd), lane by lane through std::fma. Built for a
+// target without FMA this calls libm's correctly rounded fmaf; inlined into a function built
+// for an FMA target (Rasterizer.cpp's *Fma cores) GCC turns the four calls into one
+// vfmadd...ps. Both give the same bits.
+inline F4 fmaExact(F4 a, F4 b, F4 c) {
+  alignas(16) float x[4], y[4], z[4];
+  hn::Store(a, DF(), x);
+  hn::Store(b, DF(), y);
+  hn::Store(c, DF(), z);
+  for (int i = 0; i < 4; ++i) x[i] = std::fma(x[i], y[i], z[i]);
+  return hn::Load(DF(), x);
 }
 
 // c + dx*x + dy*y, rounded after each operation.

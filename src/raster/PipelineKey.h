@@ -15,6 +15,10 @@ struct RasterKey {
   bool smooth = true;                    // interpolate colour; false: the provoking vertex's
   bool perspective = true;               // 1/w divide per pixel; false when every w is equal
   uint8_t colorWrite = 0xF;              // glColorMask bits R=1 G=2 B=4 A=8; 0 = no colour write
+  // The llvmpipe profile's arithmetic (DESIGN.md Numerics): window y runs down as in gallium,
+  // attribute planes are set up in float in the reference's order and evaluated with fused
+  // multiply-adds (Rasterizer.cpp, SPEC_NOTES 5.2). false: the exact profile's planes.
+  bool llvmpipeNumerics = false;
   constexpr bool operator==(const RasterKey&) const = default;
 };
 static_assert(std::is_trivially_copyable_v<RasterKey>);

@@ -10,7 +10,10 @@
 namespace gl_compat {
 
 struct WinVertex {
-  float x, y, z;   // window coordinates (z in [0,1] after the depth-range transform)
+  // Window coordinates (z in [0,1] after the depth-range transform). With
+  // key.llvmpipeNumerics, y runs down as in gallium: y = H - y_GL for a framebuffer H rows
+  // high, computed by the viewport transform itself as the reference computes it.
+  float x, y, z;
   float oow;       // 1 / w_clip
   float color[4];  // clamped to [0,1]
 };

@@ -2,6 +2,25 @@
 // on the 1/256-pixel lattice, 2x2 quads with coverage masks, the fragment pipeline in spec
 // order. One generic body, instantiated on RasterKey values for speed (DESIGN.md "State,
 // keys, uniforms"); GL_COMPAT_GENERIC=1 forces the runtime-key instance of the same body.
+//
+// Two numerics (DESIGN.md "Numerics", RasterKey::llvmpipeNumerics):
+// - exact: planes derived in double from GL window coordinates and rounded once to float,
+//   evaluated as (c + dx*x) + dy*y.
+// - llvmpipe: the reference's arithmetic, measured bit-exact on Mesa 22.3.6 llvmpipe (LLVM 15,
+//   AVX-512 host) against 46,702 depth values of 150 random triangles (conformance/cases/
+//   depth_probe.cpp pins it down). Window y runs down (y_down = H - y, rows H-1-py), as
+//   gallium rasterizes OSMesa's buffer; the vertex stage delivers y already flipped. Setup is
+//   llvmpipe's (lp_state_setup.c): in float, from the unsnapped vertices in the order it
+//   receives them, which is (v1, v0, v2) for a triangle clockwise in GL terms
+//   (lp_setup_tri.c triangle_cw with the last vertex provoking) — so the planes depend on the
+//   vertex order, as the reference's do. Evaluation is at integer pixel coordinates, the
+//   pixel centre being folded into a0, with two fused multiply-adds fma(dady, y, fma(dadx,
+//   x, a0)) (lp_bld_interp.c uses lp_build_fmuladd, which LLVM makes a real FMA on this CPU;
+//   unfused variants miss 13-35 % of the probed values). Depth then goes to z24 as in both
+//   profiles (round-half-even of z * (2^24 - 1) in float: lp_build_clamped_float_to_unsigned_norm
+//   for 24 = mantissa + 1 bits). The fused multiply-add runs on the FMA unit when the CPU has
+//   one (the *Fma cores below are built for it) and through libm's correctly rounded fmaf
+//   otherwise: the same bits either way.
 #include "raster/Raster.h"
 
 #include <algorithm>
@@ -37,6 +56,7 @@ struct Setup {
   int x0, y0, x1, y1;        // candidate pixels: bounding box ∩ rect, exclusive upper bounds
   Plane z, oow, col[4];      // col is col*oow when perspective
   float flat[4];
+  int yFlip = 0;             // llvmpipe numerics: planes take y-down rows yFlip - py
 };
 
 // --- keys: a static key folds every test at compile time, a dynamic key tests at run time.
@@ -48,6 +68,7 @@ struct StaticKey {
   static constexpr bool smooth() { return K.smooth; }
   static constexpr bool perspective() { return K.perspective; }
   static constexpr uint8_t colorWrite() { return K.colorWrite; }
+  static constexpr bool llvmpipe() { return K.llvmpipeNumerics; }
 };
 struct DynamicKey {
   RasterKey k;
@@ -57,6 +78,7 @@ struct DynamicKey {
   bool smooth() const { return k.smooth; }
   bool perspective() const { return k.perspective; }
   uint8_t colorWrite() const { return k.colorWrite; }
+  bool llvmpipe() const { return k.llvmpipeNumerics; }
 };
 
 inline bool depthPasses(DepthFunc f, uint32_t frag, uint32_t stored) {
@@ -77,6 +99,16 @@ struct LocalStats {
   uint64_t quads = 0, fragments = 0, written = 0, depthTests = 0, perspectiveQuads = 0;
 };
 
+// A plane at the quad's four pixels. llvmpipe: fma(dy, y, fma(dx, x, c)) with y-down rows;
+// exact: (c + dx*x) + dy*y.
+template <class K>
+inline lanes::F4 evalPlane(const K& key, const Plane& p, lanes::F4 x, lanes::F4 y) {
+  if (key.llvmpipe())
+    return lanes::fmaExact(lanes::splat(p.dy), y,
+                           lanes::fmaExact(lanes::splat(p.dx), x, lanes::splat(p.c)));
+  return lanes::plane(p.c, p.dx, p.dy, x, y);
+}
+
 constexpr uint8_t kLaneCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
 
 // One 2x2 quad: lanes 0..3 are (x,y), (x+1,y), (x,y+1), (x+1,y+1) (raster/Lanes.h). The
@@ -92,13 +124,14 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
   st.fragments += kLaneCount[live];
   const size_t W = size_t(fb.width);
   const size_t row0 = size_t(qy) * W + size_t(qx), row1 = row0 + W;
-  const F4 fx = lanes::laneX(qx), fy = lanes::laneY(qy);
+  const F4 fx = lanes::laneX(qx);
+  const F4 fy = key.llvmpipe() ? lanes::laneRows(s.yFlip - qy, s.yFlip - qy - 1) : lanes::laneY(qy);
 
   // Depth test (§4.1.5). z is linear in window space; stored with rounding (SPEC_NOTES 5.3).
   if (key.depthFunc() != DepthFunc::Off) {
     ++st.depthTests;
     const float zmax = key.depth16() ? 65535.0f : 16777215.0f;
-    const F4 z = lanes::clamp01(lanes::plane(s.z.c, s.z.dx, s.z.dy, fx, fy));
+    const F4 z = lanes::clamp01(evalPlane(key, s.z, fx, fy));
     const U4 zi = lanes::roundToU32(hn::Mul(z, lanes::splat(zmax)));
     alignas(16) uint32_t storedArr[4];
     U4 stored;
@@ -147,10 +180,10 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
     for (int c = 0; c < 4; ++c) rgba[c] = lanes::splat(s.flat[c]);
   } else if (key.perspective()) {
     ++st.perspectiveQuads;
-    const F4 w = hn::Div(lanes::splat(1.0f), lanes::plane(s.oow.c, s.oow.dx, s.oow.dy, fx, fy));
-    for (int c = 0; c < 4; ++c) rgba[c] = hn::Mul(lanes::plane(s.col[c].c, s.col[c].dx, s.col[c].dy, fx, fy), w);
+    const F4 w = hn::Div(lanes::splat(1.0f), evalPlane(key, s.oow, fx, fy));
+    for (int c = 0; c < 4; ++c) rgba[c] = hn::Mul(evalPlane(key, s.col[c], fx, fy), w);
   } else {
-    for (int c = 0; c < 4; ++c) rgba[c] = lanes::plane(s.col[c].c, s.col[c].dx, s.col[c].dy, fx, fy);
+    for (int c = 0; c < 4; ++c) rgba[c] = evalPlane(key, s.col[c], fx, fy);
   }
 
   // To unorm8 (round half to even of v*255, SPEC_NOTES 0), colour mask and write (§4.2.2).
@@ -242,33 +275,103 @@ void coreGeneric(const Setup& s, const RasterState& rs, const RasterKey& k) {
   rasterCore(DynamicKey{k}, s, rs);
 }
 
-// The keys worth a specialisation: smooth/flat × perspective/affine × depth off/LESS/LEQUAL.
-constexpr RasterKey mk(DepthFunc f, bool smooth, bool persp) {
+// The same bodies built for an FMA unit, for the llvmpipe numerics: flatten inlines the whole
+// core, so lanes::fmaExact becomes vfmadd instructions instead of libm calls. Only chosen
+// when the CPU has FMA (and so AVX); the arithmetic is IEEE either way, so the pixels do not
+// depend on which core runs (DESIGN.md Numerics: bit-identical whatever the target).
+#if defined(__x86_64__) && defined(__GNUC__)
+#define GL_COMPAT_FMA_CORES 1
+template <RasterKey K>
+__attribute__((target("fma"), flatten)) void coreStaticFma(const Setup& s, const RasterState& rs,
+                                                           const RasterKey&) {
+  rasterCore(StaticKey<K>{}, s, rs);
+}
+__attribute__((target("fma"), flatten)) void coreGenericFma(const Setup& s, const RasterState& rs,
+                                                            const RasterKey& k) {
+  ++rs.stats->genericPathDraws;
+  rasterCore(DynamicKey{k}, s, rs);
+}
+bool cpuHasFma() {
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("fma") != 0;
+  }();
+  return has;
+}
+#endif
+
+// The keys worth a specialisation: smooth/flat × perspective/affine × depth off/LESS/LEQUAL,
+// in each numerics profile.
+constexpr RasterKey mk(DepthFunc f, bool smooth, bool persp, bool llvmpipe) {
   RasterKey k{};
   k.depthFunc = f;
   k.depthWrite = f != DepthFunc::Off;
   k.smooth = smooth;
   k.perspective = persp;
+  k.llvmpipeNumerics = llvmpipe;
   return k;
 }
-constexpr RasterKey kSpecialised[] = {
-    mk(DepthFunc::Off, true, false),    mk(DepthFunc::Off, true, true),
-    mk(DepthFunc::Off, false, false),   mk(DepthFunc::Off, false, true),
-    mk(DepthFunc::Less, true, false),   mk(DepthFunc::Less, true, true),
-    mk(DepthFunc::Less, false, false),  mk(DepthFunc::Less, false, true),
-    mk(DepthFunc::LEqual, true, false), mk(DepthFunc::LEqual, true, true),
-    mk(DepthFunc::LEqual, false, false), mk(DepthFunc::LEqual, false, true),
-};
+#define GL_COMPAT_KEYS(P)                                                                  \
+  mk(DepthFunc::Off, true, false, P), mk(DepthFunc::Off, true, true, P),                   \
+      mk(DepthFunc::Off, false, false, P), mk(DepthFunc::Off, false, true, P),             \
+      mk(DepthFunc::Less, true, false, P), mk(DepthFunc::Less, true, true, P),             \
+      mk(DepthFunc::Less, false, false, P), mk(DepthFunc::Less, false, true, P),           \
+      mk(DepthFunc::LEqual, true, false, P), mk(DepthFunc::LEqual, true, true, P),         \
+      mk(DepthFunc::LEqual, false, false, P), mk(DepthFunc::LEqual, false, true, P)
+constexpr RasterKey kSpecialised[] = {GL_COMPAT_KEYS(false), GL_COMPAT_KEYS(true)};
+#undef GL_COMPAT_KEYS
+
+template <RasterKey K>
+constexpr CoreFn fmaCore() {
+#if GL_COMPAT_FMA_CORES
+  if constexpr (K.llvmpipeNumerics) return &coreStaticFma<K>;
+#endif
+  return &coreStatic<K>;
+}
 template <size_t... I>
 constexpr std::array<CoreFn, sizeof...(I)> makeTable(std::index_sequence<I...>) {
   return {&coreStatic<kSpecialised[I]>...};
 }
+template <size_t... I>
+constexpr std::array<CoreFn, sizeof...(I)> makeFmaTable(std::index_sequence<I...>) {
+  return {fmaCore<kSpecialised[I]>()...};
+}
 constexpr auto kTable = makeTable(std::make_index_sequence<std::size(kSpecialised)>{});
+constexpr auto kFmaTable = makeFmaTable(std::make_index_sequence<std::size(kSpecialised)>{});
 
-CoreFn selectCore(const RasterKey& k, bool forceGeneric) {
-  if (!forceGeneric)
-    for (size_t i = 0; i < std::size(kSpecialised); ++i)
-      if (kSpecialised[i] == k) return kTable[i];
+// Where a key would sit in kSpecialised (checked below), so selection is one comparison.
+constexpr size_t specialisedIndex(const RasterKey& k) {
+  const size_t d = k.depthFunc == DepthFunc::Off ? 0 : k.depthFunc == DepthFunc::Less ? 1 : 2;
+  return (k.llvmpipeNumerics ? 12 : 0) + d * 4 + (k.smooth ? 0 : 2) + (k.perspective ? 1 : 0);
+}
+constexpr bool indexMatchesTable() {
+  for (size_t i = 0; i < std::size(kSpecialised); ++i)
+    if (specialisedIndex(kSpecialised[i]) != i) return false;
+  return true;
+}
+static_assert(indexMatchesTable());
+
+// Keys compare as their bytes (no padding: checked here).
+static_assert(sizeof(RasterKey) <= 8 && std::has_unique_object_representations_v<RasterKey>);
+inline uint64_t keyBits(const RasterKey& k) {
+  uint64_t b = 0;
+  std::memcpy(&b, &k, sizeof k);
+  return b;
+}
+
+inline CoreFn selectCore(const RasterKey& k, bool forceGeneric) {
+#if GL_COMPAT_FMA_CORES
+  const bool fma = k.llvmpipeNumerics && cpuHasFma();
+#else
+  const bool fma = false;
+#endif
+  if (!forceGeneric) {
+    const size_t i = specialisedIndex(k);
+    if (keyBits(kSpecialised[i]) == keyBits(k)) return fma ? kFmaTable[i] : kTable[i];
+  }
+#if GL_COMPAT_FMA_CORES
+  if (fma) return &coreGenericFma;
+#endif
   return &coreGeneric;
 }
 
@@ -286,6 +389,38 @@ Plane makePlane(const double x[3], const double y[3], double det, float a0, floa
   return p;
 }
 
+// The llvmpipe numerics' setup (lp_state_setup.c init_args / calc_coef4, reproduced from its
+// observable arithmetic): everything in float, each operation rounded, from the vertices in
+// the order given, y down. With d01 = a0 - a1 and d20 = a2 - a0:
+//   dadx = d01 * (dy20 / area) - d20 * (dy01 / area)
+//   dady = d20 * (dx01 / area) - d01 * (dx20 / area)
+//   c    = a0 - (dadx * (x0 - 0.5) + dady * (y0 - 0.5))
+// where dxij = xi - xj, area = dx01 * dy20 - dy01 * dx20, and "/ area" is a multiply by the
+// float reciprocal 1 / area. No multiply-add is fused here (a fused setup misses 2-5 % of the
+// probed depth values).
+struct FloatSetup {
+  float x0c, y0c, dx01o, dy01o, dx20o, dy20o;
+  FloatSetup(const WinVertex& v0, const WinVertex& v1, const WinVertex& v2) {
+    x0c = v0.x - 0.5f;
+    y0c = v0.y - 0.5f;
+    const float dx01 = v0.x - v1.x, dy01 = v0.y - v1.y;
+    const float dx20 = v2.x - v0.x, dy20 = v2.y - v0.y;
+    const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+    dx01o = dx01 * ooa;
+    dy01o = dy01 * ooa;
+    dx20o = dx20 * ooa;
+    dy20o = dy20 * ooa;
+  }
+  Plane plane(float a0, float a1, float a2) const {
+    const float d01 = a0 - a1, d20 = a2 - a0;
+    Plane p;
+    p.dx = d01 * dy20o - d20 * dy01o;
+    p.dy = d20 * dx01o - d01 * dx20o;
+    p.c = a0 - (p.dx * x0c + p.dy * y0c);
+    return p;
+  }
+};
+
 }  // namespace
 
 void currentTriangleHook(GLCompatTriangleHook* hook, void** user) {
@@ -297,7 +432,12 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
                     const WinVertex& v2, const float* flatColor) {
   GLCompatStats& st = *rs.stats;
   const WinVertex* v[3] = {&v0, &v1, &v2};
+  // llvmpipe numerics: y is the reference's y-down window coordinate (Raster.h).
+  const bool lp = rs.key.llvmpipeNumerics;
+  const int fbHeight = rs.fb->height;
   // Snap: X = round((x - 0.5) * 256): pixel centres land on multiples of 256 (SPEC_NOTES 5.1).
+  // A y-down coordinate snaps the same way and is mirrored onto the GL lattice exactly:
+  // y-down row H-1-r has its centre at 256*(H-1-r), GL row r at 256*r.
   int64_t X[3], Y[3];
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(v[i]->x) || !std::isfinite(v[i]->y) || !std::isfinite(v[i]->z)) {
@@ -306,6 +446,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
     }
     X[i] = roundEven((v[i]->x - 0.5f) * kSubpixelScale);
     Y[i] = roundEven((v[i]->y - 0.5f) * kSubpixelScale);
+    if (lp) Y[i] = int64_t(fbHeight - 1) * 256 - Y[i];
   }
   const int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
   if (area == 0) {
@@ -319,7 +460,8 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
     return;
   }
   if (rs.hook) {
-    const double xy[6] = {v0.x, v0.y, v1.x, v1.y, v2.x, v2.y};
+    auto gy = [&](float y) { return lp ? double(fbHeight) - y : double(y); };  // GL window y
+    const double xy[6] = {v0.x, gy(v0.y), v1.x, gy(v1.y), v2.x, gy(v2.y)};
     rs.hook(rs.hookUser, xy);
   }
 
@@ -346,11 +488,32 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
   ++st.trianglesRasterized;
 
   // Attribute planes from the unsnapped float positions (SPEC_NOTES 5.2).
+  RasterKey key = rs.key;
+  if (lp) {
+    // The reference's colours are always perspective-corrected (LP_INTERP_PERSPECTIVE); with
+    // every 1/w exactly 1 that gives the affine result bit for bit, so only then go affine.
+    key.perspective = key.smooth && !(v0.oow == 1.0f && v1.oow == 1.0f && v2.oow == 1.0f);
+    const WinVertex& a = ccw ? v0 : v1;
+    const WinVertex& b = ccw ? v1 : v0;
+    const FloatSetup fs(a, b, v2);
+    s.yFlip = fbHeight - 1;
+    s.z = fs.plane(a.z, b.z, v2.z);
+    if (key.perspective) {
+      s.oow = fs.plane(a.oow, b.oow, v2.oow);
+      for (int c = 0; c < 4; ++c)
+        s.col[c] = fs.plane(a.color[c] * a.oow, b.color[c] * b.oow, v2.color[c] * v2.oow);
+    } else if (key.smooth) {
+      for (int c = 0; c < 4; ++c) s.col[c] = fs.plane(a.color[c], b.color[c], v2.color[c]);
+    }
+    if (!key.smooth)
+      for (int c = 0; c < 4; ++c) s.flat[c] = flatColor[c];
+    selectCore(key, rs.forceGeneric)(s, rs, key);
+    return;
+  }
   const double px[3] = {v0.x, v1.x, v2.x}, py[3] = {v0.y, v1.y, v2.y};
   double det = (px[1] - px[0]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[1] - py[0]);
   if (det == 0.0) det = 1e-30;  // snapped area is non-zero: keep planes finite
   s.z = makePlane(px, py, det, v0.z, v1.z, v2.z);
-  RasterKey key = rs.key;
   key.perspective = key.smooth && !(v0.oow == v1.oow && v1.oow == v2.oow);
   if (key.smooth) {
     if (key.perspective) {

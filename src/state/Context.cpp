@@ -60,11 +60,20 @@ void Context::validate() {
   for (int p = 0; p < kMaxClipPlanes; ++p)
     if (st.clipPlaneEnabled & (1u << p)) vs.userPlane[vs.numUserPlanes++] = st.clipPlane[p];
   // Viewport transform (§2.11.1): window = ndc * scale + offset, in float like the reference.
+  const bool llvmpipe = profile == GL_COMPAT_PROFILE_LLVMPIPE;
   const float w = float(st.viewport[2]), h = float(st.viewport[3]);
   vs.vpScale[0] = w * 0.5f;
   vs.vpOffset[0] = float(st.viewport[0]) + w * 0.5f;
   vs.vpScale[1] = h * 0.5f;
   vs.vpOffset[1] = float(st.viewport[1]) + h * 0.5f;
+  if (llvmpipe) {
+    // The reference rasterizes OSMesa's buffer y down: st/mesa negates the y scale and takes
+    // the offset from the framebuffer height (st_atom_viewport.c), and the draw module applies
+    // it with a fused multiply-add to the vertices it did not clip (measured: Rasterizer.cpp).
+    vs.vpScale[1] = -vs.vpScale[1];
+    vs.vpOffset[1] = float(fb.height) - vs.vpOffset[1];
+  }
+  vs.llvmpipeArithmetic = llvmpipe;
   const float n = float(st.depthRange[0]), f = float(st.depthRange[1]);
   vs.vpScale[2] = (f - n) * 0.5f;
   vs.vpOffset[2] = (n + f) * 0.5f;
@@ -80,6 +89,7 @@ void Context::validate() {
   key.perspective = true;
   key.colorWrite = uint8_t((st.colorMask[0] ? 1 : 0) | (st.colorMask[1] ? 2 : 0) |
                            (st.colorMask[2] ? 4 : 0) | (st.colorMask[3] ? 8 : 0));
+  key.llvmpipeNumerics = llvmpipe;
   rs.key = key;
   rs.fb = &fb;
   rs.rect[0] = 0;

@@ -18,6 +18,8 @@ struct ClipVertex {
   Vec4 clip;
   float dist[kMaxPlanes];
   float color[4];
+  bool generated;  // made by the clipper (VertexState::llvmpipeArithmetic); no initialiser:
+                   // the clipper's vertex arrays stay trivially constructed
 };
 
 // Clip distances in the reference's plane order (the draw module's bit order): x <= w,
@@ -31,6 +33,38 @@ inline void frustumDistances(const Vec4& c, float* d) {
   d[5] = c.w - c.z;
 }
 
+// Clip coordinates as the reference's vertex shader computes them (llvmpipe profile): per
+// row, m0*x, then fused multiply-adds with y, z and w in that order (gallivm turns the
+// shader's multiply-adds into FMAs on this CPU; measured: with unfused dot products the
+// reference's GL_EQUAL redraw of a rotated triangle is not reproduced).
+// Built twice (GCC target_clones, chosen once at load by the CPU): with an FMA unit the
+// std::fma calls become instructions; without one they are libm's correctly rounded fmaf.
+// Same bits either way.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define GL_COMPAT_FMA_CLONES [[gnu::target_clones("fma", "default")]]
+#else
+#define GL_COMPAT_FMA_CLONES
+#endif
+GL_COMPAT_FMA_CLONES [[gnu::noinline]] Vec4 transformFused(const Mat4& m, const Vec4& v) {
+  float r[4];
+  for (int k = 0; k < 4; ++k) {
+    float o = m[0][k] * v.x;
+    o = std::fma(m[1][k], v.y, o);
+    o = std::fma(m[2][k], v.z, o);
+    r[k] = std::fma(m[3][k], v.w, o);
+  }
+  return Vec4(r[0], r[1], r[2], r[3]);
+}
+
+// window = fma(ndc, scale, offset), ndc = clip * (1/w); out of line, which also keeps
+// toWindow, and the triangle() it is inlined into, small.
+GL_COMPAT_FMA_CLONES [[gnu::noinline]] void viewportFused(WinVertex& w, const Vec4& clip, float oow,
+                                                          const float* scale, const float* offset) {
+  w.x = std::fma(clip.x * oow, scale[0], offset[0]);
+  w.y = std::fma(clip.y * oow, scale[1], offset[1]);
+  w.z = std::fma(clip.z * oow, scale[2], offset[2]);
+}
+
 struct Assembler {
   const VertexState& vs;
   const RasterState& rs;
@@ -42,12 +76,18 @@ struct Assembler {
   Assembler(const VertexState& v, const RasterState& r) : vs(v), rs(r), numPlanes(kFrustumPlanes + v.numUserPlanes) {}
 
   void load(const VertexBatch& b) {
+    if (vs.llvmpipeArithmetic) loadAs<true>(b);
+    else loadAs<false>(b);
+  }
+  template <bool Fused>
+  void loadAs(const VertexBatch& b) {
     const size_t n = b.pos.size();
     verts.resize(n);
     outMask.resize(n);
     for (size_t i = 0; i < n; ++i) {
       ClipVertex& cv = verts[i];
-      cv.clip = transform(vs.mvp, b.pos[i]);
+      cv.generated = false;
+      cv.clip = Fused ? transformFused(vs.mvp, b.pos[i]) : transform(vs.mvp, b.pos[i]);
       frustumDistances(cv.clip, cv.dist);
       if (vs.numUserPlanes) {
         const Vec4 eye = transform(vs.modelview, b.pos[i]);
@@ -72,9 +112,13 @@ struct Assembler {
   WinVertex toWindow(const ClipVertex& c) const {
     WinVertex w;
     const float oow = 1.0f / c.clip.w;
-    w.x = c.clip.x * oow * vs.vpScale[0] + vs.vpOffset[0];
-    w.y = c.clip.y * oow * vs.vpScale[1] + vs.vpOffset[1];
-    w.z = c.clip.z * oow * vs.vpScale[2] + vs.vpOffset[2];
+    if (vs.llvmpipeArithmetic && !c.generated) {
+      viewportFused(w, c.clip, oow, vs.vpScale, vs.vpOffset);
+    } else {
+      w.x = c.clip.x * oow * vs.vpScale[0] + vs.vpOffset[0];
+      w.y = c.clip.y * oow * vs.vpScale[1] + vs.vpOffset[1];
+      w.z = c.clip.z * oow * vs.vpScale[2] + vs.vpOffset[2];
+    }
     w.oow = oow;
     for (int k = 0; k < 4; ++k) w.color[k] = c.color[k];
     return w;
@@ -140,6 +184,7 @@ struct Assembler {
                     out.clip.z + t * (in.clip.z - out.clip.z), out.clip.w + t * (in.clip.w - out.clip.w));
     for (int p = 0; p < kMaxPlanes; ++p) dst.dist[p] = out.dist[p] + t * (in.dist[p] - out.dist[p]);
     for (int k = 0; k < 4; ++k) dst.color[k] = out.color[k] + t * (in.color[k] - out.color[k]);
+    dst.generated = true;
   }
 };
 
