@@ -36,6 +36,9 @@ struct RasterState {
 void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex& v1,
                     const WinVertex& v2, const float* flatColor);
 
+// Whether draws with this key run the generic (unspecialised) raster core.
+bool rasterRunsGeneric(const RasterKey& key, bool forceGeneric);
+
 // The process-wide triangle hook (gl_compat.h).
 void currentTriangleHook(GLCompatTriangleHook* hook, void** user);
 

@@ -271,7 +271,6 @@ void coreStatic(const Setup& s, const RasterState& rs, const RasterKey&) {
   rasterCore(StaticKey<K>{}, s, rs);
 }
 void coreGeneric(const Setup& s, const RasterState& rs, const RasterKey& k) {
-  ++rs.stats->genericPathDraws;
   rasterCore(DynamicKey{k}, s, rs);
 }
 
@@ -288,7 +287,6 @@ __attribute__((target("fma"), flatten)) void coreStaticFma(const Setup& s, const
 }
 __attribute__((target("fma"), flatten)) void coreGenericFma(const Setup& s, const RasterState& rs,
                                                             const RasterKey& k) {
-  ++rs.stats->genericPathDraws;
   rasterCore(DynamicKey{k}, s, rs);
 }
 bool cpuHasFma() {
@@ -422,6 +420,13 @@ struct FloatSetup {
 };
 
 }  // namespace
+
+bool rasterRunsGeneric(const RasterKey& key, bool forceGeneric) {
+  if (forceGeneric) return true;
+  RasterKey k = key;
+  k.perspective = true;  // both variants of a specialised key are in the table
+  return keyBits(kSpecialised[specialisedIndex(k)]) != keyBits(k);
+}
 
 void currentTriangleHook(GLCompatTriangleHook* hook, void** user) {
   *hook = gHook.load(std::memory_order_acquire);

@@ -87,8 +87,10 @@ void Context::validate() {
   key.depth16 = fb.depthBits == 16;
   key.smooth = !vs.flat;
   key.perspective = true;
-  key.colorWrite = uint8_t((st.colorMask[0] ? 1 : 0) | (st.colorMask[1] ? 2 : 0) |
-                           (st.colorMask[2] ? 4 : 0) | (st.colorMask[3] ? 8 : 0));
+  key.colorWrite = st.drawBuffer == GL_NONE
+                       ? 0
+                       : uint8_t((st.colorMask[0] ? 1 : 0) | (st.colorMask[1] ? 2 : 0) |
+                                 (st.colorMask[2] ? 4 : 0) | (st.colorMask[3] ? 8 : 0));
   key.llvmpipeNumerics = llvmpipe;
   rs.key = key;
   rs.fb = &fb;
@@ -138,6 +140,7 @@ void Context::draw(const VertexBatch& b) {
     reportMissingOnce("glPolygonMode LINE/POINT rasterization (drawn filled)");
   validate();
   currentTriangleHook(&rasterState.hook, &rasterState.hookUser);
+  if (rasterRunsGeneric(rasterState.key, rasterState.forceGeneric)) ++stats.genericPathDraws;
   drawBatch(vertexState, rasterState, b);
 }
 
