@@ -37,6 +37,9 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from glspec import norm_type  # noqa: E402  (one spelling of C types for both tools)
+
 PREFIXES = ("gl", "glu", "OSMesa", "gl_compat")
 
 # Colour-index entry points that Mesa accepts without error in an RGBA context and that have
@@ -69,21 +72,6 @@ class Func:
         if self.name.startswith("gl_compat"):
             return "gl_compat"
         return "gl"
-
-
-def norm_type(text):
-    toks = text.replace("*", " * ").split()
-    out = ""
-    for i, t in enumerate(toks):
-        if i == 0:
-            out = t
-        elif t == "*":
-            out += "*" if toks[i - 1] == "*" else " *"
-        elif toks[i - 1] == "*":
-            out += t
-        else:
-            out += " " + t
-    return out
 
 
 def split_params(text):

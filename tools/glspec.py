@@ -105,7 +105,7 @@ def join_decl(ctype, name):
     return ctype + " " + name
 
 
-def _norm_type(text):
+def norm_type(text):
     """Canonical spelling of a C type: 'const GLubyte *', 'void **', 'const void *const *'."""
     toks = text.replace("*", " * ").split()
     out = ""
@@ -161,7 +161,7 @@ class Registry:
                     if x.tag == "name":
                         break
                     ret_parts.append((x.text or "") + (x.tail or ""))
-                ret = _norm_type("".join(ret_parts))
+                ret = norm_type("".join(ret_parts))
                 cmd_types = set()
                 for x in proto.iter("ptype"):
                     cmd_types.add(x.text)
@@ -176,7 +176,7 @@ class Registry:
                         parts.append((x.text or "") + (x.tail or ""))
                         if x.tag == "ptype":
                             cmd_types.add(x.text)
-                    params.append((_norm_type("".join(parts)), pname))
+                    params.append((norm_type("".join(parts)), pname))
                 alias = c.find("alias")
                 cmd = Command(name, ret, params, alias.get("name") if alias is not None else None)
                 cmd.ptypes = cmd_types
