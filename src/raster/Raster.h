@@ -4,8 +4,11 @@
 #pragma once
 #include <gl_compat.h>
 
+#include <memory>
+
 #include "raster/Framebuffer.h"
 #include "raster/PipelineKey.h"
+#include "raster/TileBinner.h"
 
 namespace gl_compat {
 
@@ -28,13 +31,25 @@ struct RasterState {
   GLCompatStats* stats = nullptr;
   GLCompatTriangleHook hook = nullptr;
   void* hookUser = nullptr;
+  // Set when the context rasterizes with more than one thread (GL_COMPAT_THREADS): triangles
+  // are kept there until finishRaster(). Null: each triangle is shaded as it is set up.
+  std::unique_ptr<TileBinner> binner;
 };
+
+// GL_COMPAT_THREADS=N (N >= 1), else std::thread::hardware_concurrency(); read by a context
+// when it is created.
+unsigned rasterThreadsFromEnv();
 
 // Rasterizes one triangle. flatColor is the provoking vertex's colour when the shade model is
 // flat (key.smooth false), else ignored. Culling and degenerate rejection happen here, on the
 // snapped coordinates, as the reference does (SPEC_NOTES 5.1).
 void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex& v1,
                     const WinVertex& v2, const float* flatColor);
+
+// Shades every triangle still kept by rs.binner. Called at the end of every draw, so nothing
+// outside the raster room (glClear, glReadPixels, flushToUser, stats queries) ever sees a
+// framebuffer with pending triangles.
+void finishRaster(const RasterState& rs);
 
 // Whether draws with this key run the generic (unspecialised) raster core.
 bool rasterRunsGeneric(const RasterKey& key, bool forceGeneric);

@@ -26,11 +26,14 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cstdlib>
 #include <cstring>
+#include <thread>
 #include <utility>
 
 #include "raster/Lanes.h"
 #include "raster/Numeric.h"
+#include "raster/Setup.h"
 
 namespace gl_compat {
 namespace {
@@ -45,19 +48,6 @@ constexpr float kSubpixelScale = float(1 << kSubpixelBits);
 
 std::atomic<GLCompatTriangleHook> gHook{nullptr};
 std::atomic<void*> gHookUser{nullptr};
-
-struct Plane {  // a(px, py) = c + dx*px + dy*py, at the centre of pixel (px, py)
-  float c = 0, dx = 0, dy = 0;
-  float at(int px, int py) const { return c + dx * float(px) + dy * float(py); }
-};
-
-struct Setup {
-  int64_t A[3], B[3], C[3];  // E_i(px,py) = A*px + B*py + C >= 0 inside (tie bias folded into C)
-  int x0, y0, x1, y1;        // candidate pixels: bounding box ∩ rect, exclusive upper bounds
-  Plane z, oow, col[4];      // col is col*oow when perspective
-  float flat[4];
-  int yFlip = 0;             // llvmpipe numerics: planes take y-down rows yFlip - py
-};
 
 // --- keys: a static key folds every test at compile time, a dynamic key tests at run time.
 template <RasterKey K>
@@ -94,11 +84,6 @@ inline bool depthPasses(DepthFunc f, uint32_t frag, uint32_t stored) {
   }
 }
 
-// Counters kept in registers while a triangle rasterizes, added to the context's at the end.
-struct LocalStats {
-  uint64_t quads = 0, fragments = 0, written = 0, depthTests = 0, perspectiveQuads = 0;
-};
-
 // A plane at the quad's four pixels. llvmpipe: fma(dy, y, fma(dx, x, c)) with y-down rows;
 // exact: (c + dx*x) + dy*y.
 template <class K>
@@ -110,6 +95,16 @@ inline lanes::F4 evalPlane(const K& key, const Plane& p, lanes::F4 x, lanes::F4 
 }
 
 constexpr uint8_t kLaneCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+
+// lanes::loadQuad of base[row0..row0+1] and base[row1..row1+1], except that with rightEdge the
+// dead lanes 1 and 3 read as 0 instead of the next rows' first pixels, which another worker
+// may be writing (TileBinner.h). The top border's dead lanes read the buffer's padding row,
+// which no tile owns.
+inline lanes::U4 loadQuadInTile(const uint32_t* base, size_t row0, size_t row1, bool rightEdge) {
+  if (!rightEdge) return lanes::loadQuad(base + row0, base + row1);
+  alignas(16) const uint32_t v[4] = {base[row0], 0u, base[row1], 0u};
+  return lanes::hn::Load(lanes::DU(), v);
+}
 
 // One 2x2 quad: lanes 0..3 are (x,y), (x+1,y), (x,y+1), (x+1,y+1) (raster/Lanes.h). The
 // stages run in the order of GL 1.5 chapters 3.8–4.1; a stage the key turns off compiles
@@ -124,6 +119,9 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
   st.fragments += kLaneCount[live];
   const size_t W = size_t(fb.width);
   const size_t row0 = size_t(qy) * W + size_t(qx), row1 = row0 + W;
+  // A quad at the right border of an odd-width buffer has dead lanes 1 and 3 on the first
+  // pixels of the next rows, which belong to another tile: they must not be read.
+  const bool rightEdge = qx + 1 >= fb.width;
   const F4 fx = lanes::laneX(qx);
   const F4 fy = key.llvmpipe() ? lanes::laneRows(s.yFlip - qy, s.yFlip - qy - 1) : lanes::laneY(qy);
 
@@ -143,7 +141,7 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
       storedArr[3] = d[row1 + 1];
       stored = hn::Load(lanes::DU(), storedArr);
     } else {
-      stored = lanes::loadQuad(fb.depth32.data() + row0, fb.depth32.data() + row1);
+      stored = loadQuadInTile(fb.depth32.data(), row0, row1, rightEdge);
     }
     // Depth values are below 2^24: signed comparisons order them correctly.
     const lanes::I4 a = hn::BitCast(lanes::DI(), zi), b = hn::BitCast(lanes::DI(), stored);
@@ -199,7 +197,7 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
                              (cw & 8 ? 0xff000000u : 0u);
   uint32_t* color = fb.color.data();
   if (writeMask != 0xffffffffu) {
-    const U4 old = lanes::loadQuad(color + row0, color + row1);
+    const U4 old = loadQuadInTile(color, row0, row1, rightEdge);
     const U4 m = hn::Set(lanes::DU(), writeMask);
     px = hn::Or(hn::And(px, m), hn::AndNot(m, old));
   }
@@ -218,9 +216,7 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
 constexpr int kBlock = 8;
 
 template <class K>
-void rasterCore(const K& key, const Setup& s, const RasterState& rs) {
-  LocalStats st;
-  Framebuffer& fb = *rs.fb;
+void rasterCore(const K& key, const Setup& s, Framebuffer& fb, LocalStats& st) {
   const int qx0 = s.x0 & ~1, qy0 = s.y0 & ~1;
   for (int by = s.y0 & ~(kBlock - 1); by < s.y1; by += kBlock) {
     for (int bx = s.x0 & ~(kBlock - 1); bx < s.x1; bx += kBlock) {
@@ -256,22 +252,14 @@ void rasterCore(const K& key, const Setup& s, const RasterState& rs) {
       }
     }
   }
-  GLCompatStats& out = *rs.stats;
-  out.quadsShaded += st.quads;
-  out.fragmentsShaded += st.fragments;
-  out.fragmentsWritten += st.written;
-  out.depthTests += st.depthTests;
-  out.perspectiveQuads += st.perspectiveQuads;
 }
-
-using CoreFn = void (*)(const Setup&, const RasterState&, const RasterKey&);
 
 template <RasterKey K>
-void coreStatic(const Setup& s, const RasterState& rs, const RasterKey&) {
-  rasterCore(StaticKey<K>{}, s, rs);
+void coreStatic(const Setup& s, Framebuffer& fb, const RasterKey&, LocalStats& st) {
+  rasterCore(StaticKey<K>{}, s, fb, st);
 }
-void coreGeneric(const Setup& s, const RasterState& rs, const RasterKey& k) {
-  rasterCore(DynamicKey{k}, s, rs);
+void coreGeneric(const Setup& s, Framebuffer& fb, const RasterKey& k, LocalStats& st) {
+  rasterCore(DynamicKey{k}, s, fb, st);
 }
 
 // The same bodies built for an FMA unit, for the llvmpipe numerics: flatten inlines the whole
@@ -281,13 +269,13 @@ void coreGeneric(const Setup& s, const RasterState& rs, const RasterKey& k) {
 #if defined(__x86_64__) && defined(__GNUC__)
 #define GL_COMPAT_FMA_CORES 1
 template <RasterKey K>
-__attribute__((target("fma"), flatten)) void coreStaticFma(const Setup& s, const RasterState& rs,
-                                                           const RasterKey&) {
-  rasterCore(StaticKey<K>{}, s, rs);
+__attribute__((target("fma"), flatten)) void coreStaticFma(const Setup& s, Framebuffer& fb,
+                                                           const RasterKey&, LocalStats& st) {
+  rasterCore(StaticKey<K>{}, s, fb, st);
 }
-__attribute__((target("fma"), flatten)) void coreGenericFma(const Setup& s, const RasterState& rs,
-                                                            const RasterKey& k) {
-  rasterCore(DynamicKey{k}, s, rs);
+__attribute__((target("fma"), flatten)) void coreGenericFma(const Setup& s, Framebuffer& fb,
+                                                            const RasterKey& k, LocalStats& st) {
+  rasterCore(DynamicKey{k}, s, fb, st);
 }
 bool cpuHasFma() {
   static const bool has = [] {
@@ -419,7 +407,33 @@ struct FloatSetup {
   }
 };
 
+// One thread: shade now. Several: keep the set-up (a copy) for the tile workers.
+void shadeOrKeep(const RasterState& rs, const Setup& s, const RasterKey& key) {
+  const CoreFn core = selectCore(key, rs.forceGeneric);
+  if (rs.binner) {
+    rs.binner->add(s, key, core, *rs.fb, *rs.stats);
+    return;
+  }
+  LocalStats st;
+  core(s, *rs.fb, key, st);
+  st.addTo(*rs.stats);
+}
+
 }  // namespace
+
+unsigned rasterThreadsFromEnv() {
+  if (const char* e = std::getenv("GL_COMPAT_THREADS"); e && *e) {
+    char* end = nullptr;
+    const long n = std::strtol(e, &end, 10);
+    if (*end == '\0' && n >= 1) return unsigned(std::min<long>(n, 256));
+  }
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw ? hw : 1;
+}
+
+void finishRaster(const RasterState& rs) {
+  if (rs.binner) rs.binner->flush();
+}
 
 bool rasterRunsGeneric(const RasterKey& key, bool forceGeneric) {
   if (forceGeneric) return true;
@@ -512,7 +526,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
     }
     if (!key.smooth)
       for (int c = 0; c < 4; ++c) s.flat[c] = flatColor[c];
-    selectCore(key, rs.forceGeneric)(s, rs, key);
+    shadeOrKeep(rs, s, key);
     return;
   }
   const double px[3] = {v0.x, v1.x, v2.x}, py[3] = {v0.y, v1.y, v2.y};
@@ -533,7 +547,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
   } else {
     for (int c = 0; c < 4; ++c) s.flat[c] = flatColor[c];
   }
-  selectCore(key, rs.forceGeneric)(s, rs, key);
+  shadeOrKeep(rs, s, key);
 }
 
 }  // namespace gl_compat

@@ -35,6 +35,10 @@ Context::Context(int depthBits, int stencilBits, int accumBits, GLenum format)
   if (prof && std::strcmp(prof, "llvmpipe") == 0) profile = GL_COMPAT_PROFILE_LLVMPIPE;
   const char* gen = std::getenv("GL_COMPAT_GENERIC");
   forceGeneric = gen && std::strcmp(gen, "0") != 0 && gen[0] != '\0';
+  // GL_COMPAT_THREADS: more than one thread rasterizes through tiles (raster/TileBinner.h);
+  // its threads start at the first large draw and are joined when the context is destroyed.
+  if (const unsigned threads = rasterThreadsFromEnv(); threads > 1)
+    rasterState.binner = std::make_unique<TileBinner>(threads);
 }
 
 Context* Context::current() { return tCurrent; }

@@ -243,6 +243,9 @@ void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& 
     default:
       break;  // points and lines: the caller reports them (not rasterized yet)
   }
+  // With several raster threads the triangles were only set up and binned: shade them now,
+  // so the draw is complete when it returns, as with one thread.
+  finishRaster(rs);
 }
 
 }  // namespace gl_compat

@@ -1,0 +1,50 @@
+// src/raster/Setup.h — what triangle setup hands the raster core: fixed-point edge functions,
+// the candidate pixel rectangle and the attribute planes of one triangle, plus the core's
+// counters. Shared by Rasterizer.cpp (which makes set-ups and owns the cores) and TileBinner.cpp
+// (which keeps set-ups until the workers shade them). A Setup is a value: once made it is only
+// read, so several workers may shade disjoint tiles of the same triangle at once.
+#pragma once
+#include <gl_compat.h>
+
+#include <cstdint>
+#include <type_traits>
+
+#include "raster/Framebuffer.h"
+#include "raster/PipelineKey.h"
+
+namespace gl_compat {
+
+struct Plane {  // a(px, py) = c + dx*px + dy*py, at the centre of pixel (px, py)
+  float c = 0, dx = 0, dy = 0;
+  float at(int px, int py) const { return c + dx * float(px) + dy * float(py); }
+};
+
+struct Setup {
+  int64_t A[3], B[3], C[3];  // E_i(px,py) = A*px + B*py + C >= 0 inside (tie bias folded into C)
+  int x0, y0, x1, y1;        // candidate pixels: bounding box ∩ rect, exclusive upper bounds
+  Plane z, oow, col[4];      // col is col*oow when perspective
+  float flat[4];
+  int yFlip = 0;             // llvmpipe numerics: planes take y-down rows yFlip - py
+};
+static_assert(std::is_trivially_copyable_v<Setup>);
+
+// Counters kept in registers while a triangle rasterizes. Every pixel belongs to exactly one
+// quad and every quad to exactly one tile, so per-worker sums add up to the single-threaded
+// totals.
+struct LocalStats {
+  uint64_t quads = 0, fragments = 0, written = 0, depthTests = 0, perspectiveQuads = 0;
+  void addTo(GLCompatStats& out) const {
+    out.quadsShaded += quads;
+    out.fragmentsShaded += fragments;
+    out.fragmentsWritten += written;
+    out.depthTests += depthTests;
+    out.perspectiveQuads += perspectiveQuads;
+  }
+};
+
+// A raster core: shades the pixels of s's candidate rectangle that the triangle covers. Pixel
+// results depend only on the pixel's absolute coordinates, never on which part of the
+// rectangle is visited or in what order, so a caller may narrow the rectangle to a tile.
+using CoreFn = void (*)(const Setup& s, Framebuffer& fb, const RasterKey& key, LocalStats& st);
+
+}  // namespace gl_compat
