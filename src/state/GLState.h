@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "state/Math.h"
+#include "state/TextureState.h"
 
 namespace gl_compat {
 
@@ -28,6 +29,7 @@ enum DirtyBits : uint32_t {
   kDirtyRaster = 1u << 1,     // cull, shade model, polygon mode
   kDirtyFragment = 1u << 2,   // depth, scissor, colour mask
   kDirtyBuffer = 1u << 3,     // framebuffer bound or resized
+  kDirtyTexture = 1u << 4,    // texture objects, images, parameters, bindings (TextureState.h)
   kDirtyAll = 0xffffffffu,
 };
 
@@ -108,6 +110,9 @@ struct GLState {
          hintTextureCompression = GL_DONT_CARE;
 
   CurrentValues current;
+
+  // Texture objects, units and bindings (Tables 6.19–6.21): state/TextureState.h
+  TextureState tex;
 };
 
 }  // namespace gl_compat
