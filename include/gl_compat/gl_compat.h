@@ -33,6 +33,9 @@ typedef struct GLCompatStats {
   unsigned long long depthTests;         /* quads that ran the depth test */
   unsigned long long perspectiveQuads;   /* quads interpolated with a 1/w divide */
   unsigned long long genericPathDraws;   /* draws that ran the unspecialised path */
+  unsigned long long texCoordQuads;      /* quads x texture units whose (s,t,r,q) were interpolated */
+  unsigned long long lodQuads;           /* quads x units whose level of detail was computed */
+  unsigned long long mipQuads;           /* quads x units that read a level other than the base */
 } GLCompatStats;
 GLAPI void GLAPIENTRY gl_compatGetStats(GLCompatStats* out);
 GLAPI void GLAPIENTRY gl_compatResetStats(void);

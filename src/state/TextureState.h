@@ -9,6 +9,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "texture/TexEnv.h"
 #include "texture/TextureObject.h"
 #include "texture/Unpack.h"
 
@@ -18,6 +19,8 @@ inline constexpr int kTextureUnits = 8;  // = kMaxTextureUnits (GLState.h); Mesa
 
 struct TextureUnitState {
   std::array<TextureObject*, kTexTargetCount> bound{};  // never null once TextureState is built
+  uint8_t enabled = 0;  // bit t: glEnable(GL_TEXTURE_1D/2D/3D/CUBE_MAP) for TexTarget t
+  TexEnvState env;      // glTexEnv (texture/TexEnv.h)
 };
 
 struct TextureState {

@@ -1,0 +1,71 @@
+// src/texture/TexEnv.h — the texture environment of a unit (GL 1.5 §3.8.13, Tables 3.22/3.23,
+// COMBINE of GL 1.3 with the GL 1.4 crossbar; SPEC_NOTES 2): its state (glTexEnv, Table 6.23
+// defaults) and the validated form the fragment pipeline runs. As Mesa does, the legacy modes
+// (REPLACE, MODULATE, DECAL, BLEND, ADD) are turned into COMBINE programs for the texture's
+// base format when the draw is validated, so both share one evaluator and one arithmetic.
+#pragma once
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cstdint>
+
+namespace gl_compat {
+
+inline constexpr int kEnvUnits = 8;  // = kMaxTextureUnits (state/GLState.h)
+
+struct CombineState {  // Table 6.23 defaults (SPEC_NOTES 2)
+  GLenum rgbFunc = GL_MODULATE, alphaFunc = GL_MODULATE;
+  GLenum srcRgb[3] = {GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+  GLenum srcAlpha[3] = {GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+  GLenum opRgb[3] = {GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA};
+  GLenum opAlpha[3] = {GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA};
+  float rgbScale = 1.0f, alphaScale = 1.0f;
+};
+
+struct TexEnvState {
+  GLenum mode = GL_MODULATE;         // TEXTURE_ENV_MODE
+  float color[4] = {0, 0, 0, 0};     // TEXTURE_ENV_COLOR, clamped when set
+  CombineState combine;
+  float lodBias = 0.0f;              // TEXTURE_FILTER_CONTROL / TEXTURE_LOD_BIAS (GL 1.4)
+};
+
+// One operand of a validated program: where it comes from and how it is taken.
+enum class EnvSource : uint8_t { Texture0 = 0 /* .. Texture7 */, Constant = 8, Primary, Previous };
+enum class EnvOperand : uint8_t { Color, OneMinusColor, Alpha, OneMinusAlpha };
+enum class EnvFunc : uint8_t { Replace, Modulate, Add, AddSigned, Interpolate, Subtract, Dot3Rgb, Dot3Rgba };
+
+struct EnvArg {
+  EnvSource src = EnvSource::Previous;
+  EnvOperand op = EnvOperand::Color;
+};
+
+// A unit's environment, validated for the base format of the texture it samples.
+struct EnvProgram {
+  EnvFunc rgbFunc = EnvFunc::Modulate, alphaFunc = EnvFunc::Modulate;
+  EnvArg rgb[3], alpha[3];
+  int rgbArgs = 2, alphaArgs = 2;  // operands the functions read
+  float rgbScale = 1, alphaScale = 1;
+  float constant[4] = {0, 0, 0, 0};
+  bool dot3Alpha = false;          // DOT3_RGBA: the dot product replaces alpha too
+  // Which sources are read, so the pipeline samples a TEXTUREn crossbar source only once.
+  uint8_t texturesRead = 0;        // bit n: TEXTUREn (GL_TEXTURE itself included)
+};
+
+// The unit's program for a texture of `baseFormat` (ALPHA, LUMINANCE, LUMINANCE_ALPHA,
+// INTENSITY, RGB, RGBA), as unit `unit` (GL_TEXTURE in a combine source means TEXTURE<unit>).
+// `unitsUsable`: bit n set when unit n is enabled and complete; a TEXTUREn crossbar source
+// naming any other unit makes the whole chain's result undefined by the spec, and the
+// reference then ... (see TexEnv.cpp for what it does).
+EnvProgram buildEnvProgram(const TexEnvState& env, GLenum baseFormat, int unit, uint32_t unitsUsable);
+
+// Four lanes of RGBA, channel-major: v[c][lane].
+struct Quad4 {
+  float v[4][4];
+};
+
+// Applies one unit's program: prev = f(textures, primary, prev). textures[n] is unit n's
+// sampled colour (only the ones the program reads are looked at). Every stage's result is
+// clamped to [0, 1] (SPEC_NOTES 2).
+void applyEnv(const EnvProgram& p, const Quad4* textures, const Quad4& primary, Quad4& prev);
+
+}  // namespace gl_compat
