@@ -15,3 +15,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/headers/HeadersCompile.cmake)
 
 # Installs this build into a temporary prefix and builds a consumer with find_package and pkg-config.
 include(${CMAKE_CURRENT_SOURCE_DIR}/install/InstallTest.cmake)
+
+# GLU mipmaps byte for byte against Debian's libGLU.
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/glu ${CMAKE_CURRENT_BINARY_DIR}/glu)
