@@ -9,6 +9,13 @@
 
 #include <cstdint>
 
+// ATI_texture_env_combine3 (the reference accepts it; our glext.h does not list it yet).
+#ifndef GL_MODULATE_ADD_ATI
+#define GL_MODULATE_ADD_ATI 0x8744
+#define GL_MODULATE_SIGNED_ADD_ATI 0x8745
+#define GL_MODULATE_SUBTRACT_ATI 0x8746
+#endif
+
 namespace gl_compat {
 
 inline constexpr int kEnvUnits = 8;  // = kMaxTextureUnits (state/GLState.h)
@@ -30,9 +37,17 @@ struct TexEnvState {
 };
 
 // One operand of a validated program: where it comes from and how it is taken.
-enum class EnvSource : uint8_t { Texture0 = 0 /* .. Texture7 */, Constant = 8, Primary, Previous };
+// Zero and One are ATI_texture_env_combine3's GL_ZERO / GL_ONE sources, which the reference
+// accepts (probed); Zero also stands for a TEXTUREn source naming an unusable unit.
+enum class EnvSource : uint8_t { Texture0 = 0 /* .. Texture7 */, Constant = 8, Primary, Previous, Zero, One };
 enum class EnvOperand : uint8_t { Color, OneMinusColor, Alpha, OneMinusAlpha };
-enum class EnvFunc : uint8_t { Replace, Modulate, Add, AddSigned, Interpolate, Subtract, Dot3Rgb, Dot3Rgba };
+// The last three are ATI_texture_env_combine3 (a0·a2 + a1, a0·a2 + a1 − ½, a0·a2 − a1), also
+// accepted by the reference. EXT_texture_env_dot3's DOT3_RGB(A)_EXT become Dot3Rgb(a) with the
+// scale forced to 1, as the reference does.
+enum class EnvFunc : uint8_t {
+  Replace, Modulate, Add, AddSigned, Interpolate, Subtract, Dot3Rgb, Dot3Rgba,
+  ModulateAdd, ModulateSignedAdd, ModulateSubtract
+};
 
 struct EnvArg {
   EnvSource src = EnvSource::Previous;
@@ -46,16 +61,20 @@ struct EnvProgram {
   int rgbArgs = 2, alphaArgs = 2;  // operands the functions read
   float rgbScale = 1, alphaScale = 1;
   float constant[4] = {0, 0, 0, 0};
-  bool dot3Alpha = false;          // DOT3_RGBA: the dot product replaces alpha too
+  bool dot3Alpha = false;          // DOT3_RGBA: the dot product replaces alpha too (then
+                                   // scaled by alphaScale, as the reference does)
   // Which sources are read, so the pipeline samples a TEXTUREn crossbar source only once.
   uint8_t texturesRead = 0;        // bit n: TEXTUREn (GL_TEXTURE itself included)
 };
 
 // The unit's program for a texture of `baseFormat` (ALPHA, LUMINANCE, LUMINANCE_ALPHA,
 // INTENSITY, RGB, RGBA), as unit `unit` (GL_TEXTURE in a combine source means TEXTURE<unit>).
-// `unitsUsable`: bit n set when unit n is enabled and complete; a TEXTUREn crossbar source
-// naming any other unit makes the whole chain's result undefined by the spec, and the
-// reference then ... (see TexEnv.cpp for what it does).
+// `unitsUsable`: bit n set when unit n is enabled and complete. A TEXTUREn crossbar source
+// naming any other unit makes the result undefined by the spec (GL 1.5 §3.8.13); the
+// reference reads such a source as a vector whose red is 0 and whose other channels are
+// undefined (LLVM folds them, mostly to 0; probed), so we read it as (0, 0, 0, 0): it becomes
+// EnvSource::Zero before the operand is applied. The chain itself goes on normally. GL_TEXTURE
+// always reads TEXTURE<unit>: the caller builds programs only for usable units.
 EnvProgram buildEnvProgram(const TexEnvState& env, GLenum baseFormat, int unit, uint32_t unitsUsable);
 
 // Four lanes of RGBA, channel-major: v[c][lane].
