@@ -1,0 +1,146 @@
+// src/texture/SampleLod.h — the level of detail of one 2x2 quad and the mip levels it selects
+// (SPEC_NOTES 3.1, 3.4), in the two profiles:
+// - exact: ρ = max(|∂(u,v,w)/∂x|, |∂(u,v,w)/∂y|) and a true log2, the spec's min/mag switch
+//   (c = 0.5 for MAG = LINEAR with MIN = NEAREST_MIPMAP_*), nearest-mip level ceil(λ + ½) − 1;
+// - llvmpipe: ρ² = max(ux² + vx², uy² + vy²) and λ = ½·fast_log2(ρ²) with the piecewise-linear
+//   fast_log2(x) = e + m − 1 (x = 2^e·m), switch at λ ≤ 0, nearest-mip ties rounded half to
+//   even (SPEC_NOTES 0 and 7.1–7.4, measured on Mesa 22.3.6: λ = 0.5/1.5/2.5 pick 0/2/2).
+// Everything here runs once per quad, never per sample.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "texture/SamplerView.h"
+
+namespace gl_compat::sample {
+
+// lp_build_fast_log2: (exponent − 1) + mantissa in [1, 2), summed in float. Exact at powers of
+// two, up to ≈ 0.086 low between them. Any input gives a finite value (0 → −127, Inf/NaN → 128+).
+inline float fastLog2(float x) {
+  uint32_t b;
+  std::memcpy(&b, &x, 4);
+  const int e = int((b >> 23) & 0xFFu) - 127;
+  const uint32_t mb = (b & 0x7FFFFFu) | 0x3F800000u;
+  float m;
+  std::memcpy(&m, &mb, 4);
+  return float(e - 1) + m;
+}
+
+// The quad's finite differences of the coordinates, in texels of the base level (u = w_b·s ...):
+// ddx = lane1 − lane0, ddy = lane2 − lane0, or with yDown (llvmpipe's TL-origin quad, see
+// SamplerView.h) ddx = lane3 − lane2, ddy = lane0 − lane2. The difference is taken on s, then
+// scaled by the size, as llvmpipe's lp_build_rho does.
+template <int D>
+inline void quadDerivatives(const SamplerView& v, const float (&c)[3][4], float (&dx)[3], float (&dy)[3]) {
+  const int o = v.yDown ? 2 : 0, ox = v.yDown ? 3 : 1, oy = v.yDown ? 0 : 2;
+  const LevelView& b = v.level[v.baseLevel];
+  const float size[3] = {float(b.w), float(b.h), float(b.d)};
+  for (int k = 0; k < 3; ++k) dx[k] = dy[k] = 0.0f;
+  for (int k = 0; k < D; ++k) {
+    dx[k] = (c[k][ox] - c[k][o]) * size[k];
+    dy[k] = (c[k][oy] - c[k][o]) * size[k];
+  }
+}
+
+// λ before bias and clamps. Exact: log2 ρ = ½·log2(max(|Dx|², |Dy|²)) in double (the spec's ρ is
+// the larger vector length; the square root commutes with max). Non-finite derivatives give a
+// non-finite λ, which lambdaFinal turns finite.
+template <int D>
+inline float lambdaBaseExact(const SamplerView& v, const float (&c)[3][4]) {
+  float dx[3], dy[3];
+  quadDerivatives<D>(v, c, dx, dy);
+  double sx = 0, sy = 0;
+  for (int k = 0; k < D; ++k) {
+    sx += double(dx[k]) * dx[k];
+    sy += double(dy[k]) * dy[k];
+  }
+  const double m = sx > sy ? sx : sy;
+  return float(0.5 * std::log2(m));
+}
+
+// llvmpipe (lp_build_rho without rho_approx, lp_build_lod_selector): ρ² summed in float in the
+// order u² + v² (+ w²), λ = fast_log2(ρ²)·½.
+template <int D>
+inline float lambdaBaseLlvmpipe(const SamplerView& v, const float (&c)[3][4]) {
+  float dx[3], dy[3];
+  quadDerivatives<D>(v, c, dx, dy);
+  float sx = dx[0] * dx[0], sy = dy[0] * dy[0];
+  for (int k = 1; k < D; ++k) {
+    sx = sx + dx[k] * dx[k];
+    sy = sy + dy[k] * dy[k];
+  }
+  const float m = sx > sy ? sx : sy;  // NaN → sy, still finite-handled below
+  return fastLog2(m) * 0.5f;
+}
+
+// λ = clamp(λ_base + bias, minLod, maxLod) (SPEC_NOTES 3.1; the view already holds the profile's
+// bias and clamps, see buildSamplerView). NaN becomes minLod-clamped 0 so the level arithmetic
+// below only ever sees a finite value in [−1000, 1000].
+inline float lambdaFinal(const SamplerView& v, float base) {
+  float l = base + v.bias;
+  if (!(l == l)) l = 0.0f;
+  if (l < v.minLod) l = v.minLod;
+  if (l > v.maxLod) l = v.maxLod;
+  if (l < -1000.0f) l = -1000.0f;
+  if (l > 1000.0f) l = 1000.0f;
+  return l;
+}
+
+template <int D, bool Llvm>
+inline float quadLambda(const SamplerView& v, const float (&c)[3][4]) {
+  return lambdaFinal(v, Llvm ? lambdaBaseLlvmpipe<D>(v, c) : lambdaBaseExact<D>(v, c));
+}
+
+// The min/mag switch point c (SPEC_NOTES 3.1): λ ≤ c magnifies. The reference uses c = 0 always
+// (SPEC_NOTES 0, 7.1).
+constexpr float switchPoint(bool llvm, Filter minF, Filter magF) {
+  if (llvm) return 0.0f;
+  return (magF == Filter::Linear &&
+          (minF == Filter::NearestMipmapNearest || minF == Filter::NearestMipmapLinear))
+             ? 0.5f
+             : 0.0f;
+}
+
+// *_MIPMAP_NEAREST: the level read (absolute level number).
+// exact: base if λ ≤ ½, else base + ceil(λ + ½) − 1 (λ = 1.5 → base + 1), clamped to q.
+// llvmpipe: base + roundeven(λ) (lp_build_iround; λ = 1.5 → base + 2), clamped to [base, q].
+inline int nearestMipLevel(bool llvm, float lambda, int base, int q) {
+  int d;
+  if (llvm) {
+    d = base + int(std::nearbyint(lambda < 0.0f ? 0.0f : lambda));
+  } else {
+    d = lambda <= 0.5f ? base : base + int(std::ceil(lambda + 0.5f)) - 1;
+  }
+  if (d < base) d = base;
+  if (d > q) d = q;
+  return d;
+}
+
+// *_MIPMAP_LINEAR: levels d1, d2 and the weight of d2 (SPEC_NOTES 3.4). When base + λ ≥ q only q
+// is read (d1 == d2). The same in both profiles; llvmpipe's AoS path quantises the weight later.
+struct MipPair {
+  int d1, d2;
+  float frac;
+};
+inline MipPair linearMipLevels(float lambda, int base, int q) {
+  if (lambda < 0.0f) lambda = 0.0f;
+  const float fl = std::floor(lambda);
+  MipPair p;
+  p.frac = lambda - fl;
+  const int d1 = base + int(fl);
+  if (d1 >= q) return MipPair{q, q, 0.0f};
+  p.d1 = d1;
+  p.d2 = d1 + 1;
+  return p;
+}
+
+// The 8-bit weight llvmpipe's AoS path blends two levels with: trunc(frac·256) (M18
+// lp_bld_sample_aos.c reading; agrees with the measured λ = 1.25 → 53/255, 1.75 → 180/255 of
+// SPEC_NOTES 0 on 0/255 levels).
+inline int aosMipWeight(float frac) {
+  int w = int(frac * 256.0f);
+  return w < 0 ? 0 : (w > 255 ? 255 : w);
+}
+
+}  // namespace gl_compat::sample

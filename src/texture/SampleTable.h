@@ -1,0 +1,17 @@
+// src/texture/SampleTable.h — the choice of a SampleQuadFn instance for a built view (DESIGN.md:
+// samplers chosen at validation). The tables are split by dims over SampleTable2D.cpp (the
+// common case, with REPEAT / CLAMP_TO_EDGE specialisations) and SampleTable13.cpp.
+#pragma once
+#include "texture/SampleQuad.h"
+
+namespace gl_compat::sample {
+
+// Which instance serves `v` (its dims, filters, wraps, profile, depth and compare already set).
+SampleQuadFn selectSampleFn(const SamplerView& v);
+
+// Per-dims tables (index: minFilter, magFilter == Linear, wrap class, arithmetic).
+SampleQuadFn sampleFn2D(Filter minF, Filter magF, WrapClass wc, Arith a);
+SampleQuadFn sampleFn1D3D(int dims, Filter minF, Filter magF, Arith a);
+SampleQuadFn sampleFnDepth(int dims, bool llvm);
+
+}  // namespace gl_compat::sample
