@@ -279,9 +279,10 @@ void copyTexImage(int dims, GLenum target, GLint level, GLenum internalFormat, G
   if (border != 0 && border != 1) return ctx->recordError(GL_INVALID_VALUE);
   if (width < 0 || height < 0) return ctx->recordError(GL_INVALID_VALUE);
   InternalFormat fmt;
-  // 1..4 are not accepted by glCopyTexImage (§3.8.2 names only the symbolic formats).
+  // 1..4 are not accepted by glCopyTexImage (§3.8.2 names only the symbolic formats); the
+  // reference reports a bad copy format as GL_INVALID_ENUM (probed with 4 and 7), not VALUE.
   if ((internalFormat >= 1 && internalFormat <= 4) || !lookupInternalFormat(GLint(internalFormat), &fmt))
-    return ctx->recordError(GL_INVALID_VALUE);
+    return ctx->recordError(GL_INVALID_ENUM);
   if (!copySourceOk(*ctx, fmt.isDepth())) return;
   const int b = border;
   if (!legalDimensions(dims, level, width, height, 1, b)) return ctx->recordError(GL_INVALID_VALUE);
