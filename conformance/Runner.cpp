@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "runner_common.h"
@@ -91,11 +92,38 @@ struct Options {
   int timeout = 120;  // seconds per case
 };
 
+// The texturing bar of issue 3, for every case carrying a texturing tag: max channel difference
+// <= 2/255 on >= 99.5 % of the compared pixels, mean <= 0.5/255, no pixel over 8/255.
+bool hasTextureTag(const std::string& tags) {
+  static const char* const kTags[] = {"tex-filter", "tex-wrap", "tex-format", "tex-env", "combine",
+                                      "multitexture", "lod", "mipmap", "projective", "texture-matrix",
+                                      "teximage-update", "pixel-store", "border", "npot",
+                                      "reduced-precision", "depth-texture"};
+  std::istringstream in(tags);
+  for (std::string t; in >> t;)
+    for (const char* k : kTags)
+      if (t == k) return true;
+  return false;
+}
+const Tolerance& textureBar() {
+  static const Tolerance t = [] {
+    Tolerance b;
+    b.maxDiff = 2;
+    b.maxOverFraction = 0.005;
+    b.maxMean = 0.5;
+    b.hardMax = 8;
+    b.line = "(texturing bar: max_diff 2 on 99.5 %, mean <= 0.5, none over 8)";
+    return b;
+  }();
+  return t;
+}
+
 void evaluateCase(CaseResult& r, const Options& opt, const SideRun& ours, const SideRun& ref,
                   const std::vector<SideRun>& opinions, const Manifests& man) {
   static const Tolerance kDefault;
   auto tolIt = man.tolerances.find(r.name);
   r.tolerance = tolIt == man.tolerances.end() ? nullptr : &tolIt->second;
+  if (!r.tolerance && hasTextureTag(r.tags)) r.tolerance = &textureBar();
   const Tolerance& tol = r.tolerance ? *r.tolerance : kDefault;
   auto xIt = man.xfail.find(r.name);
   r.xfail = xIt == man.xfail.end() ? nullptr : &xIt->second;

@@ -37,6 +37,10 @@ struct Tolerance {
   long maxOver = 0;      // pixels drawn on both sides allowed beyond maxDiff
   long maxCoverage = 0;  // drawn/not-drawn disagreements allowed outside the mask
   std::optional<double> minPsnr;
+  // The texturing bar (issue 3): at most this fraction of `compared` pixels beyond maxDiff, a mean
+  // per-pixel max-channel difference at most maxMean steps, and no pixel beyond hardMax steps.
+  std::optional<double> maxOverFraction, maxMean;
+  std::optional<int> hardMax;
   std::string line;      // the manifest line (with its reason), empty if defaults
 };
 
@@ -63,6 +67,7 @@ struct Metrics {
   long over1 = 0;               // `compared` pixels with a channel beyond 1/255
   long overTolerance = 0;       // `compared` pixels with a channel beyond the case's max_diff
   long differing = 0;           // `compared` pixels with any difference at all
+  double meanDiff = 0;          // mean over `compared` of each pixel's max channel difference
   std::optional<double> psnr;   // over `compared`, RGBA; empty when identical (infinite)
   int maxDiffAll = 0;           // max |a-b| over every pixel drawn on both sides, mask included
   std::vector<std::string> valueMismatches;  // "key: ours=... ref=..."

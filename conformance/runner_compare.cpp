@@ -101,10 +101,12 @@ Metrics compareImages(const Image& ours, const Image& other, const std::vector<u
       continue;
     }
     ++m.compared;
+    m.meanDiff += d;
     std::copy(po, po + 4, &a[i * 4]);
     std::copy(pt, pt + 4, &b[i * 4]);
   }
 
+  if (m.compared > 0) m.meanDiff /= double(m.compared);
   ImageBuf A = wrap(a, w, h), B = wrap(b, w, h);
   // Thresholds halfway between integer steps: an 8-bit difference of k is k/255 give or take
   // float rounding, so "> (k + 0.5)/255" counts exactly the differences above k.
@@ -162,10 +164,16 @@ bool meetsBar(const Metrics& m, const Tolerance& tol, std::vector<std::string>* 
   if (m.coverageMismatch > tol.maxCoverage)
     r.push_back(std::to_string(m.coverageMismatch) + " pixels drawn on one side only, off the edge mask" +
                 (tol.maxCoverage ? " (allowed " + std::to_string(tol.maxCoverage) + ")" : ""));
-  if (m.overTolerance > tol.maxOver)
+  const long allowedOver =
+      tol.maxOverFraction ? std::max(tol.maxOver, long(*tol.maxOverFraction * double(m.compared))) : tol.maxOver;
+  if (tol.maxMean && m.meanDiff > *tol.maxMean)
+    r.push_back("mean difference " + std::to_string(m.meanDiff) + "/255 above " + std::to_string(*tol.maxMean));
+  if (tol.hardMax && m.maxDiff > *tol.hardMax)
+    r.push_back("a pixel differs by " + std::to_string(m.maxDiff) + "/255, above " + std::to_string(*tol.hardMax));
+  if (m.overTolerance > allowedOver)
     r.push_back(std::to_string(m.overTolerance) + " pixels differ by more than " + std::to_string(tol.maxDiff) +
                 "/255 (max " + std::to_string(m.maxDiff) + " at " + std::to_string(m.maxX) + "," +
-                std::to_string(m.maxY) + ")" + (tol.maxOver ? " (allowed " + std::to_string(tol.maxOver) + ")" : ""));
+                std::to_string(m.maxY) + ")" + (allowedOver ? " (allowed " + std::to_string(allowedOver) + ")" : ""));
   if (tol.minPsnr && m.psnr && *m.psnr < *tol.minPsnr)
     r.push_back("PSNR " + std::to_string(*m.psnr) + " below " + std::to_string(*tol.minPsnr));
   for (const auto& v : m.valueMismatches) r.push_back("value " + v);

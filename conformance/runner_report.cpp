@@ -84,7 +84,7 @@ std::string metricsJson(const Metrics& m, const std::string& otherLabel) {
   else
     o << "null";
   o << ", \"over_1\": " << m.over1 << ", \"over_tolerance\": " << m.overTolerance
-    << ", \"differing\": " << m.differing << ", \"psnr\": " << (m.psnr ? jnum(*m.psnr) : "null")
+    << ", \"differing\": " << m.differing << ", \"mean_diff\": " << jnum(m.meanDiff) << ", \"psnr\": " << (m.psnr ? jnum(*m.psnr) : "null")
     << ", \"max_diff_all\": " << m.maxDiffAll << ", \"value_mismatches\": " << jlist(m.valueMismatches);
   return o.str();
 }

@@ -19,6 +19,9 @@ struct RasterKey {
   // attribute planes are set up in float in the reference's order and evaluated with fused
   // multiply-adds (Rasterizer.cpp, SPEC_NOTES 5.2). false: the exact profile's planes.
   bool llvmpipeNumerics = false;
+  // Texture units enabled with a complete texture (bit u = unit u), in the order they chain.
+  // 0: no texture coordinate is interpolated and no texel fetched.
+  uint8_t texUnits = 0;
   constexpr bool operator==(const RasterKey&) const = default;
 };
 static_assert(std::is_trivially_copyable_v<RasterKey>);

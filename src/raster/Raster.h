@@ -8,6 +8,7 @@
 
 #include "raster/Framebuffer.h"
 #include "raster/PipelineKey.h"
+#include "raster/TextureUniforms.h"
 #include "raster/TileBinner.h"
 
 namespace gl_compat {
@@ -19,6 +20,7 @@ struct WinVertex {
   float x, y, z;
   float oow;       // 1 / w_clip
   float color[4];  // clamped to [0,1]
+  float tex[8][4]; // (s, t, r, q) after the texture matrix, units of RasterKey::texUnits only
 };
 
 struct RasterState {
@@ -29,6 +31,7 @@ struct RasterState {
   bool frontIsCCW = true;
   bool forceGeneric = false;   // GL_COMPAT_GENERIC=1
   GLCompatStats* stats = nullptr;
+  TextureUniforms tex;         // samplers and env programs of the units in key.texUnits
   GLCompatTriangleHook hook = nullptr;
   void* hookUser = nullptr;
   // Set when the context rasterizes with more than one thread (GL_COMPAT_THREADS): triangles

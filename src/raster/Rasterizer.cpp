@@ -34,6 +34,7 @@
 #include "raster/Lanes.h"
 #include "raster/Numeric.h"
 #include "raster/Setup.h"
+#include "raster/TextureUniforms.h"
 
 namespace gl_compat {
 namespace {
@@ -59,6 +60,7 @@ struct StaticKey {
   static constexpr bool perspective() { return K.perspective; }
   static constexpr uint8_t colorWrite() { return K.colorWrite; }
   static constexpr bool llvmpipe() { return K.llvmpipeNumerics; }
+  static constexpr uint8_t texUnits() { return K.texUnits; }
 };
 struct DynamicKey {
   RasterKey k;
@@ -69,6 +71,7 @@ struct DynamicKey {
   bool perspective() const { return k.perspective; }
   uint8_t colorWrite() const { return k.colorWrite; }
   bool llvmpipe() const { return k.llvmpipeNumerics; }
+  uint8_t texUnits() const { return k.texUnits; }
 };
 
 inline bool depthPasses(DepthFunc f, uint32_t frag, uint32_t stored) {
@@ -104,6 +107,41 @@ inline lanes::U4 loadQuadInTile(const uint32_t* base, size_t row0, size_t row1, 
   if (!rightEdge) return lanes::loadQuad(base + row0, base + row1);
   alignas(16) const uint32_t v[4] = {base[row0], 0u, base[row1], 0u};
   return lanes::hn::Load(lanes::DU(), v);
+}
+
+// Texturing (GL 1.5 §3.8): each unit of key.texUnits interpolates its (s, t, r, q) —
+// perspective-correct through w when the key says so — divides by q per fragment (projective
+// texturing, SPEC_NOTES 1), samples, and then the units' environments chain in unit order from
+// the primary colour (§3.8.13; a unit that is off or incomplete is not in the mask and passes
+// the previous colour on). rgba is the primary colour on entry and the textured colour on return.
+template <class K>
+inline void textureStage(const K& key, const Setup& s, lanes::F4 fx, lanes::F4 fy, lanes::F4 w,
+                         lanes::F4 (&rgba)[4], LocalStats& st) {
+  namespace hn = lanes::hn;
+  using lanes::F4;
+  const TextureUniforms& tu = *s.texU;
+  Quad4 texel[kRasterTexUnits];
+  SampleCounters counters;
+  for (unsigned m = key.texUnits(); m; m &= m - 1) {
+    const int u = __builtin_ctz(m);
+    F4 c[4];
+    for (int k = 0; k < 4; ++k) {
+      c[k] = evalPlane(key, s.tex[u][k], fx, fy);
+      if (key.perspective()) c[k] = hn::Mul(c[k], w);
+    }
+    const F4 oneOverQ = hn::Div(lanes::splat(1.0f), c[3]);
+    alignas(16) float coord[3][4];
+    for (int k = 0; k < 3; ++k) hn::Store(hn::Mul(c[k], oneOverQ), lanes::DF(), coord[k]);
+    tu.view[u].sample(tu.view[u], coord, texel[u].v, counters);
+    ++st.texCoordQuads;
+  }
+  st.lodQuads += counters.lodQuads;
+  st.mipQuads += counters.mipQuads;
+  Quad4 primary, prev;
+  for (int c = 0; c < 4; ++c) hn::StoreU(rgba[c], lanes::DF(), primary.v[c]);
+  prev = primary;
+  for (unsigned m = key.texUnits(); m; m &= m - 1) applyEnv(tu.env[__builtin_ctz(m)], texel, primary, prev);
+  for (int c = 0; c < 4; ++c) rgba[c] = hn::LoadU(lanes::DF(), prev.v[c]);
 }
 
 // One 2x2 quad: lanes 0..3 are (x,y), (x+1,y), (x,y+1), (x+1,y+1) (raster/Lanes.h). The
@@ -174,15 +212,19 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
 
   // Colour: flat, or interpolated (perspective-correct through 1/w, SPEC_NOTES 5.2).
   F4 rgba[4];
+  F4 w = lanes::splat(1.0f);
+  if (key.perspective()) {  // set only when something is interpolated (colour or texture)
+    ++st.perspectiveQuads;
+    w = hn::Div(lanes::splat(1.0f), evalPlane(key, s.oow, fx, fy));
+  }
   if (!key.smooth()) {
     for (int c = 0; c < 4; ++c) rgba[c] = lanes::splat(s.flat[c]);
   } else if (key.perspective()) {
-    ++st.perspectiveQuads;
-    const F4 w = hn::Div(lanes::splat(1.0f), evalPlane(key, s.oow, fx, fy));
     for (int c = 0; c < 4; ++c) rgba[c] = hn::Mul(evalPlane(key, s.col[c], fx, fy), w);
   } else {
     for (int c = 0; c < 4; ++c) rgba[c] = evalPlane(key, s.col[c], fx, fy);
   }
+  if (key.texUnits()) textureStage(key, s, fx, fy, w, rgba, st);
 
   // To unorm8 (round half to even of v*255, SPEC_NOTES 0), colour mask and write (§4.2.2).
   // Byte c of a pixel word is channel c in memory order (little-endian hosts).
@@ -511,14 +553,14 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
   if (lp) {
     // The reference's colours are always perspective-corrected (LP_INTERP_PERSPECTIVE); with
     // every 1/w exactly 1 that gives the affine result bit for bit, so only then go affine.
-    key.perspective = key.smooth && !(v0.oow == 1.0f && v1.oow == 1.0f && v2.oow == 1.0f);
+    key.perspective = (key.smooth || key.texUnits) && !(v0.oow == 1.0f && v1.oow == 1.0f && v2.oow == 1.0f);
     const WinVertex& a = ccw ? v0 : v1;
     const WinVertex& b = ccw ? v1 : v0;
     const FloatSetup fs(a, b, v2);
     s.yFlip = fbHeight - 1;
     s.z = fs.plane(a.z, b.z, v2.z);
-    if (key.perspective) {
-      s.oow = fs.plane(a.oow, b.oow, v2.oow);
+    if (key.perspective) s.oow = fs.plane(a.oow, b.oow, v2.oow);
+    if (key.perspective && key.smooth) {
       for (int c = 0; c < 4; ++c)
         s.col[c] = fs.plane(a.color[c] * a.oow, b.color[c] * b.oow, v2.color[c] * v2.oow);
     } else if (key.smooth) {
@@ -526,6 +568,13 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
     }
     if (!key.smooth)
       for (int c = 0; c < 4; ++c) s.flat[c] = flatColor[c];
+    for (unsigned m = key.texUnits; m; m &= m - 1) {
+      const int u = __builtin_ctz(m);
+      for (int k = 0; k < 4; ++k)
+        s.tex[u][k] = key.perspective ? fs.plane(a.tex[u][k] * a.oow, b.tex[u][k] * b.oow, v2.tex[u][k] * v2.oow)
+                                      : fs.plane(a.tex[u][k], b.tex[u][k], v2.tex[u][k]);
+    }
+    s.texU = &rs.tex;
     shadeOrKeep(rs, s, key);
     return;
   }
@@ -533,10 +582,10 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
   double det = (px[1] - px[0]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[1] - py[0]);
   if (det == 0.0) det = 1e-30;  // snapped area is non-zero: keep planes finite
   s.z = makePlane(px, py, det, v0.z, v1.z, v2.z);
-  key.perspective = key.smooth && !(v0.oow == v1.oow && v1.oow == v2.oow);
+  key.perspective = (key.smooth || key.texUnits) && !(v0.oow == v1.oow && v1.oow == v2.oow);
+  if (key.perspective) s.oow = makePlane(px, py, det, v0.oow, v1.oow, v2.oow);
   if (key.smooth) {
     if (key.perspective) {
-      s.oow = makePlane(px, py, det, v0.oow, v1.oow, v2.oow);
       for (int c = 0; c < 4; ++c)
         s.col[c] = makePlane(px, py, det, v0.color[c] * v0.oow, v1.color[c] * v1.oow,
                              v2.color[c] * v2.oow);
@@ -547,6 +596,14 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
   } else {
     for (int c = 0; c < 4; ++c) s.flat[c] = flatColor[c];
   }
+  for (unsigned m = key.texUnits; m; m &= m - 1) {
+    const int u = __builtin_ctz(m);
+    for (int k = 0; k < 4; ++k)
+      s.tex[u][k] = key.perspective
+                        ? makePlane(px, py, det, v0.tex[u][k] * v0.oow, v1.tex[u][k] * v1.oow, v2.tex[u][k] * v2.oow)
+                        : makePlane(px, py, det, v0.tex[u][k], v1.tex[u][k], v2.tex[u][k]);
+  }
+  s.texU = &rs.tex;
   shadeOrKeep(rs, s, key);
 }
 

@@ -23,6 +23,8 @@ struct Setup {
   int64_t A[3], B[3], C[3];  // E_i(px,py) = A*px + B*py + C >= 0 inside (tie bias folded into C)
   int x0, y0, x1, y1;        // candidate pixels: bounding box ∩ rect, exclusive upper bounds
   Plane z, oow, col[4];      // col is col*oow when perspective
+  Plane tex[8][4];           // (s, t, r, q) of the units in key.texUnits, *oow when perspective
+  const struct TextureUniforms* texU = nullptr;  // the draw's samplers (RasterState::tex)
   float flat[4];
   int yFlip = 0;             // llvmpipe numerics: planes take y-down rows yFlip - py
 };
@@ -33,12 +35,16 @@ static_assert(std::is_trivially_copyable_v<Setup>);
 // totals.
 struct LocalStats {
   uint64_t quads = 0, fragments = 0, written = 0, depthTests = 0, perspectiveQuads = 0;
+  uint64_t texCoordQuads = 0, lodQuads = 0, mipQuads = 0;
   void addTo(GLCompatStats& out) const {
     out.quadsShaded += quads;
     out.fragmentsShaded += fragments;
     out.fragmentsWritten += written;
     out.depthTests += depthTests;
     out.perspectiveQuads += perspectiveQuads;
+    out.texCoordQuads += texCoordQuads;
+    out.lodQuads += lodQuads;
+    out.mipQuads += mipQuads;
   }
 };
 

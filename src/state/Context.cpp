@@ -96,6 +96,13 @@ void Context::validate() {
                        : uint8_t((st.colorMask[0] ? 1 : 0) | (st.colorMask[1] ? 2 : 0) |
                                  (st.colorMask[2] ? 4 : 0) | (st.colorMask[3] ? 8 : 0));
   key.llvmpipeNumerics = llvmpipe;
+  key.texUnits = validateTextures(llvmpipe);
+  vs.texUnits = key.texUnits;
+  vs.texMatrixIdentity = 0;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    vs.texMatrix[u] = st.texture[u].top();
+    if (vs.texMatrix[u] == Mat4(1.0f)) vs.texMatrixIdentity |= uint8_t(1u << u);
+  }
   rs.key = key;
   rs.fb = &fb;
   rs.rect[0] = 0;
@@ -116,6 +123,30 @@ void Context::validate() {
   dirty = 0;
 }
 
+// Texture units (GL 1.5 §3.8.15–3.8.16): for each unit its enabled target of highest priority
+// (3D > 2D > 1D; cube maps come with the texgen issue), the object bound to it, and whether
+// that object is complete; then each usable unit's environment program for the texture's base
+// format. Returns the mask of units that texture the draw.
+uint8_t Context::validateTextures(bool llvmpipe) {
+  TextureUniforms& tu = rasterState.tex;
+  uint8_t usable = 0;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    const TextureUnitState& unit = st.tex.units[u];
+    const uint8_t en = unit.enabled & uint8_t((1u << kTex1D) | (1u << kTex2D) | (1u << kTex3D));
+    if (!en) continue;
+    const int target = (en & (1u << kTex3D)) ? kTex3D : (en & (1u << kTex2D)) ? kTex2D : kTex1D;
+    // The reference rasterizes y down in the llvmpipe profile (raster/Raster.h), which decides
+    // the quad's derivative lanes (texture/SamplerView.h).
+    if (buildSamplerView(*unit.bound[target], unit.env.lodBias, llvmpipe, llvmpipe, &tu.view[u]))
+      usable |= uint8_t(1u << u);
+  }
+  for (unsigned m = usable; m; m &= m - 1) {
+    const int u = __builtin_ctz(m);
+    tu.env[u] = buildEnvProgram(st.tex.units[u].env, tu.view[u].baseFormat, u, usable);
+  }
+  return usable;
+}
+
 void Context::flushBatch() {
   if (batch.mode == GL_POINTS || batch.mode == GL_LINES || batch.mode == GL_LINE_STRIP ||
       batch.mode == GL_LINE_LOOP) {
@@ -124,10 +155,13 @@ void Context::flushBatch() {
   }
   if (batch.mode == GL_QUADS) {
     // Mesa merges a quads draw only onto one whose vertex count is a multiple of four.
-    if (pending.pos.size() % 4 != 0) drawPending();
+    if (pending.pos.size() % 4 != 0 || (!pending.pos.empty() && pending.texUnits != batch.texUnits))
+      drawPending();
     pending.mode = GL_QUADS;
+    pending.texUnits = batch.texUnits;
     pending.pos.insert(pending.pos.end(), batch.pos.begin(), batch.pos.end());
     pending.color.insert(pending.color.end(), batch.color.begin(), batch.color.end());
+    pending.tex.insert(pending.tex.end(), batch.tex.begin(), batch.tex.end());
     return;
   }
   flushVertices();

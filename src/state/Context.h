@@ -26,8 +26,17 @@ class Context {
   bool insideBeginEnd() const { return inBeginEnd; }
   void markDirty(uint32_t bits) { dirty |= bits; }
 
+  // Starts the batch of a glBegin: records texture coordinates for the units in use.
+  void beginBatch(GLenum mode) {
+    batch.clear();
+    batch.mode = mode;
+    batch.texUnits = 0;
+    for (int u = 0; u < kMaxTextureUnits; ++u)
+      if (st.tex.units[u].enabled) batch.texUnits = u + 1;
+  }
   // Turns dirty state into the VertexState and RasterState a draw consumes.
   void validate();
+  uint8_t validateTextures(bool llvmpipe);
   // Draws the batch of the glBegin/glEnd just ended. GL_QUADS batches are held back and
   // merged with the following ones, as Mesa's vbo module merges consecutive glBegin/glEnd
   // pairs of GL_QUADS until the next state change: the reference decides how to split the

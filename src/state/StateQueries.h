@@ -7,4 +7,5 @@
 namespace gl_compat {
 GLboolean* capabilityFlag(Context& c, GLenum cap, uint32_t* dirty);
 const char* missingCapabilityName(GLenum cap);
+int textureTargetBit(GLenum cap);
 }  // namespace gl_compat

@@ -8,8 +8,7 @@ void rect4f(float x1, float y1, float x2, float y2) {
   GLC_CONTEXT_OR_RETURN();
   GLC_OUTSIDE_BEGIN_END();
   ctx->inBeginEnd = true;
-  ctx->batch.clear();
-  ctx->batch.mode = GL_POLYGON;
+  ctx->beginBatch(GL_POLYGON);
   vertex4f(x1, y1, 0, 1);
   vertex4f(x2, y1, 0, 1);
   vertex4f(x2, y2, 0, 1);
@@ -28,8 +27,7 @@ GLAPI void GLAPIENTRY glBegin(GLenum mode) {
   if (mode > GL_POLYGON) return ctx->recordError(GL_INVALID_ENUM);  // GL_POINTS (0) .. GL_POLYGON (9)
   if (mode != GL_QUADS) ctx->flushVertices();  // held-back quads merge only with quads
   ctx->inBeginEnd = true;
-  ctx->batch.clear();
-  ctx->batch.mode = mode;
+  ctx->beginBatch(mode);
 }
 
 GLAPI void GLAPIENTRY glEnd(void) {

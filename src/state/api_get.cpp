@@ -222,6 +222,8 @@ GLAPI GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
   GLC_OUTSIDE_BEGIN_END(GL_FALSE);
   if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes)
     return (ctx->st.clipPlaneEnabled >> (cap - GL_CLIP_PLANE0)) & 1u ? GL_TRUE : GL_FALSE;
+  if (const int t = textureTargetBit(cap); t >= 0)
+    return (ctx->st.tex.units[ctx->st.activeTexture].enabled >> t) & 1u ? GL_TRUE : GL_FALSE;
   uint32_t dirty;
   if (GLboolean* flag = capabilityFlag(*ctx, cap, &dirty)) return *flag;
   if (missingCapabilityName(cap)) return GL_FALSE;

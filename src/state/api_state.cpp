@@ -33,6 +33,17 @@ GLboolean* capabilityFlag(Context& c, GLenum cap, uint32_t* dirty) {
   }
 }
 
+// The TexTarget bit of a texture enable (GL_TEXTURE_1D/2D/3D), or -1. Cube maps come with the
+// texgen issue and are still reported as missing.
+int textureTargetBit(GLenum cap) {
+  switch (cap) {
+    case GL_TEXTURE_1D: return kTex1D;
+    case GL_TEXTURE_2D: return kTex2D;
+    case GL_TEXTURE_3D: return kTex3D;
+    default: return -1;
+  }
+}
+
 // Capabilities GL 1.5 defines whose feature is not implemented yet: named so that enabling
 // one reports it (GL_INVALID_OPERATION + one line on stderr) instead of GL_INVALID_ENUM.
 const char* missingCapabilityName(GLenum cap) {
@@ -40,9 +51,6 @@ const char* missingCapabilityName(GLenum cap) {
     case GL_LIGHTING: return "GL_LIGHTING";
     case GL_COLOR_MATERIAL: return "GL_COLOR_MATERIAL";
     case GL_FOG: return "GL_FOG";
-    case GL_TEXTURE_1D: return "GL_TEXTURE_1D";
-    case GL_TEXTURE_2D: return "GL_TEXTURE_2D";
-    case GL_TEXTURE_3D: return "GL_TEXTURE_3D";
     case GL_TEXTURE_CUBE_MAP: return "GL_TEXTURE_CUBE_MAP";
     case GL_TEXTURE_GEN_S: return "GL_TEXTURE_GEN_S";
     case GL_TEXTURE_GEN_T: return "GL_TEXTURE_GEN_T";
@@ -84,6 +92,11 @@ void setCapability(GLenum cap, GLboolean on) {
     const uint32_t bit = 1u << (cap - GL_CLIP_PLANE0);
     ctx->st.clipPlaneEnabled = on ? (ctx->st.clipPlaneEnabled | bit) : (ctx->st.clipPlaneEnabled & ~bit);
     return ctx->markDirty(kDirtyTransform);
+  }
+  if (const int t = textureTargetBit(cap); t >= 0) {  // per unit (§3.8.15)
+    uint8_t& en = ctx->st.tex.units[ctx->st.activeTexture].enabled;
+    en = on ? uint8_t(en | (1u << t)) : uint8_t(en & ~(1u << t));
+    return ctx->markDirty(kDirtyTexture);
   }
   uint32_t dirty = 0;
   if (GLboolean* flag = capabilityFlag(*ctx, cap, &dirty)) {

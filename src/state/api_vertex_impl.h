@@ -8,14 +8,24 @@ namespace gl_compat {
 inline void vertex4f(float x, float y, float z, float w) {
   Context* ctx = Context::current();
   if (!ctx || !ctx->inBeginEnd) return;  // outside glBegin/glEnd a vertex has no effect (§2.6.3)
-  ctx->batch.pos.emplace_back(x, y, z, w);
-  ctx->batch.color.push_back(ctx->st.current.color);
+  VertexBatch& b = ctx->batch;
+  b.pos.emplace_back(x, y, z, w);
+  b.color.push_back(ctx->st.current.color);
+  for (int u = 0; u < b.texUnits; ++u) b.tex.push_back(ctx->st.current.texCoord[u]);
 }
 inline void color4f(float r, float g, float b, float a) {
   if (Context* ctx = Context::current()) ctx->st.current.color = Vec4(r, g, b, a);
 }
 inline void texCoord4f(int unit, float s, float t, float r, float q) {
   if (Context* ctx = Context::current()) ctx->st.current.texCoord[unit] = Vec4(s, t, r, q);
+}
+// glMultiTexCoord (GL 1.5 §2.7): target is GL_TEXTUREi; any other value is INVALID_ENUM,
+// allowed between glBegin and glEnd like every current-value command.
+inline void multiTexCoord4f(GLenum target, float s, float t, float r, float q) {
+  Context* ctx = Context::current();
+  if (!ctx) return;
+  if (target < GL_TEXTURE0 || target >= GL_TEXTURE0 + kMaxTextureUnits) return ctx->recordError(GL_INVALID_ENUM);
+  ctx->st.current.texCoord[target - GL_TEXTURE0] = Vec4(s, t, r, q);
 }
 inline void normal3f(float x, float y, float z) {
   if (Context* ctx = Context::current()) {

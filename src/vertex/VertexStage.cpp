@@ -18,6 +18,7 @@ struct ClipVertex {
   Vec4 clip;
   float dist[kMaxPlanes];
   float color[4];
+  Vec4 tex[kMaxTexUnits];  // units of VertexState::texUnits only
   bool generated;  // made by the clipper (VertexState::llvmpipeArithmetic); no initialiser:
                    // the clipper's vertex arrays stay trivially constructed
 };
@@ -98,6 +99,14 @@ struct Assembler {
       }
       // Colours are clamped to [0,1] per vertex (GL 1.5 §2.14.6, lighting off).
       for (int c = 0; c < 4; ++c) cv.color[c] = clamp01(b.color[i][c]);
+      // Texture coordinates through the unit's texture matrix (§2.10.2; texgen, when it
+      // comes, goes first: SPEC_NOTES 1).
+      for (unsigned m = vs.texUnits; m; m &= m - 1) {
+        const int u = __builtin_ctz(m);
+        const Vec4& tc = b.tex[i * size_t(b.texUnits) + size_t(u)];
+        if ((vs.texMatrixIdentity >> u) & 1u) cv.tex[u] = tc;
+        else cv.tex[u] = Fused ? transformFused(vs.texMatrix[u], tc) : transform(vs.texMatrix[u], tc);
+      }
       uint32_t m = 0;
       for (int p = 0; p < numPlanes; ++p)
         if (cv.dist[p] < 0.0f) m |= 1u << p;
@@ -121,6 +130,13 @@ struct Assembler {
     }
     w.oow = oow;
     for (int k = 0; k < 4; ++k) w.color[k] = c.color[k];
+    for (unsigned m = vs.texUnits; m; m &= m - 1) {
+      const int u = __builtin_ctz(m);
+      w.tex[u][0] = c.tex[u].x;
+      w.tex[u][1] = c.tex[u].y;
+      w.tex[u][2] = c.tex[u].z;
+      w.tex[u][3] = c.tex[u].w;
+    }
     return w;
   }
 
@@ -179,11 +195,16 @@ struct Assembler {
     for (int i = 2; i < n; ++i) rasterTriangle(rs, w[i - 1], w[i], w[0], flat);
   }
 
-  static void lerp(ClipVertex& dst, float t, const ClipVertex& out, const ClipVertex& in) {
+  void lerp(ClipVertex& dst, float t, const ClipVertex& out, const ClipVertex& in) const {
     dst.clip = Vec4(out.clip.x + t * (in.clip.x - out.clip.x), out.clip.y + t * (in.clip.y - out.clip.y),
                     out.clip.z + t * (in.clip.z - out.clip.z), out.clip.w + t * (in.clip.w - out.clip.w));
     for (int p = 0; p < kMaxPlanes; ++p) dst.dist[p] = out.dist[p] + t * (in.dist[p] - out.dist[p]);
     for (int k = 0; k < 4; ++k) dst.color[k] = out.color[k] + t * (in.color[k] - out.color[k]);
+    for (unsigned m = vs.texUnits; m; m &= m - 1) {
+      const int u = __builtin_ctz(m);
+      const Vec4 &a = out.tex[u], &b = in.tex[u];
+      dst.tex[u] = Vec4(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z), a.w + t * (b.w - a.w));
+    }
     dst.generated = true;
   }
 };

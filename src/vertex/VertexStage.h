@@ -11,13 +11,21 @@
 
 namespace gl_compat {
 
+inline constexpr int kMaxTexUnits = 8;  // = kMaxTextureUnits (state/GLState.h)
+
 struct VertexBatch {
   GLenum mode = GL_TRIANGLES;
   std::vector<Vec4> pos;    // object space
   std::vector<Vec4> color;  // current colour at each glVertex
+  // Current texture coordinates of units 0..texUnits-1 at each glVertex (vertex i's unit u at
+  // tex[i * texUnits + u]). texUnits is the highest unit with a texture target enabled, plus
+  // one, when glBegin is called: a draw without texturing records none.
+  int texUnits = 0;
+  std::vector<Vec4> tex;
   void clear() {
     pos.clear();
     color.clear();
+    tex.clear();
   }
 };
 
@@ -34,6 +42,11 @@ struct VertexState {
   // llvmpipeNumerics reads y that way (raster/Raster.h).
   bool llvmpipeArithmetic = false;
   bool flat = false;
+  // Texture units whose coordinates reach the rasterizer (= RasterKey::texUnits), and each
+  // one's texture matrix (GL 1.5 §2.10.2), skipped when it is the identity.
+  uint8_t texUnits = 0;
+  uint8_t texMatrixIdentity = 0xFF;  // bit u: unit u's matrix is the identity
+  Mat4 texMatrix[kMaxTexUnits];
 };
 
 void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch);
