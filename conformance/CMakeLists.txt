@@ -28,7 +28,8 @@ if(TARGET conf_ref)
   # GALLIVM_PERF=no_aos_sampling) are slow and never gate: scripts/report.sh runs them.
   add_test(NAME conformance
     COMMAND conf_runner --ours $<TARGET_FILE:conf_ours> --ref $<TARGET_FILE:conf_ref>
-            --out ${CONF_OUT} --ours-env GL_COMPAT_PROFILE=llvmpipe ${CONF_MANIFESTS})
+            --out ${CONF_OUT} --ours-env GL_COMPAT_PROFILE=llvmpipe ${CONF_MANIFESTS}
+            --opinion ours-exact:GL_COMPAT_PROFILE=exact)
   set_tests_properties(conformance PROPERTIES LABELS conformance TIMEOUT 3600)
 else()
   # Sanitizer (or reference-less) build: no conf_ref to compare against. Render all our cases

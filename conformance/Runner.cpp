@@ -273,8 +273,12 @@ int main(int argc, char** argv) {
   std::vector<SideRun> opinions(opt.opinions.size());
   for (size_t i = 0; i < opinions.size(); ++i) {
     SideRun& s = opinions[i];
-    s.label = opt.opinions[i].first, s.exe = opt.refExe, s.dir = opt.out + "/" + s.label;
-    s.env = opt.refEnv;
+    // An opinion named ours-* runs our program (e.g. ours-exact: the exact profile, reported
+    // beside the gating llvmpipe profile, never gated); any other runs the reference's.
+    s.label = opt.opinions[i].first, s.dir = opt.out + "/" + s.label;
+    const bool oursSide = s.label.rfind("ours-", 0) == 0;
+    s.exe = oursSide ? opt.oursExe : opt.refExe;
+    s.env = oursSide ? Env{} : opt.refEnv;
     for (const auto& kv : opt.opinions[i].second) {
       auto it = std::find_if(s.env.begin(), s.env.end(), [&](const auto& e) { return e.first == kv.first; });
       if (it != s.env.end()) it->second = kv.second;

@@ -18,6 +18,7 @@ status=0
   --xfail "$root/conformance/expected_failures.txt" \
   --opinion softpipe:GALLIUM_DRIVER=softpipe \
   --opinion noaos:GALLIVM_PERF=no_aos_sampling \
+  --opinion ours-exact:GL_COMPAT_PROFILE=exact \
   "$@" || status=$?
 echo "$conf/report.html"
 exit "$status"

@@ -36,6 +36,7 @@ typedef struct GLCompatStats {
   unsigned long long texCoordQuads;      /* quads x texture units whose (s,t,r,q) were interpolated */
   unsigned long long lodQuads;           /* quads x units whose level of detail was computed */
   unsigned long long mipQuads;           /* quads x units that read a level other than the base */
+  unsigned long long llvmpipeDraws;      /* draws rendered in the llvmpipe profile (the rest: exact) */
 } GLCompatStats;
 GLAPI void GLAPIENTRY gl_compatGetStats(GLCompatStats* out);
 GLAPI void GLAPIENTRY gl_compatResetStats(void);

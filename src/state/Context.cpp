@@ -179,6 +179,7 @@ void Context::draw(const VertexBatch& b) {
   validate();
   currentTriangleHook(&rasterState.hook, &rasterState.hookUser);
   if (rasterRunsGeneric(rasterState.key, rasterState.forceGeneric)) ++stats.genericPathDraws;
+  if (rasterState.key.llvmpipeNumerics) ++stats.llvmpipeDraws;
   drawBatch(vertexState, rasterState, b);
 }
 

@@ -65,6 +65,14 @@ TEST_P(TextureStats, UntexturedDrawInterpolatesNoTextureCoordinate) {
   EXPECT_EQ(s.mipQuads, 0u);
 }
 
+TEST_P(TextureStats, DrawsReportTheirProfile) {
+  quad(1);
+  quad(1);
+  glFinish();
+  const GLCompatStats s = gltest::stats();
+  EXPECT_EQ(s.llvmpipeDraws, GetParam() == GL_COMPAT_PROFILE_LLVMPIPE ? s.draws : 0u);
+}
+
 TEST_P(TextureStats, OneUnitInterpolatesOncePerQuad) {
   texture(16, false, GL_NEAREST, GL_NEAREST);
   glEnable(GL_TEXTURE_2D);
