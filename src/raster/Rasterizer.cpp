@@ -329,9 +329,10 @@ bool cpuHasFma() {
 #endif
 
 // The keys worth a specialisation: smooth/flat × perspective/affine × depth off/LESS/LEQUAL,
-// in each numerics profile.
-constexpr RasterKey mk(DepthFunc f, bool smooth, bool persp, bool llvmpipe) {
+// in each numerics profile, untextured and with texture unit 0 alone.
+constexpr RasterKey mk(DepthFunc f, bool smooth, bool persp, bool llvmpipe, uint8_t tex) {
   RasterKey k{};
+  k.texUnits = tex;
   k.depthFunc = f;
   k.depthWrite = f != DepthFunc::Off;
   k.smooth = smooth;
@@ -339,14 +340,15 @@ constexpr RasterKey mk(DepthFunc f, bool smooth, bool persp, bool llvmpipe) {
   k.llvmpipeNumerics = llvmpipe;
   return k;
 }
-#define GL_COMPAT_KEYS(P)                                                                  \
-  mk(DepthFunc::Off, true, false, P), mk(DepthFunc::Off, true, true, P),                   \
-      mk(DepthFunc::Off, false, false, P), mk(DepthFunc::Off, false, true, P),             \
-      mk(DepthFunc::Less, true, false, P), mk(DepthFunc::Less, true, true, P),             \
-      mk(DepthFunc::Less, false, false, P), mk(DepthFunc::Less, false, true, P),           \
-      mk(DepthFunc::LEqual, true, false, P), mk(DepthFunc::LEqual, true, true, P),         \
-      mk(DepthFunc::LEqual, false, false, P), mk(DepthFunc::LEqual, false, true, P)
-constexpr RasterKey kSpecialised[] = {GL_COMPAT_KEYS(false), GL_COMPAT_KEYS(true)};
+#define GL_COMPAT_KEYS(P, T)                                                                     \
+  mk(DepthFunc::Off, true, false, P, T), mk(DepthFunc::Off, true, true, P, T),                   \
+      mk(DepthFunc::Off, false, false, P, T), mk(DepthFunc::Off, false, true, P, T),             \
+      mk(DepthFunc::Less, true, false, P, T), mk(DepthFunc::Less, true, true, P, T),             \
+      mk(DepthFunc::Less, false, false, P, T), mk(DepthFunc::Less, false, true, P, T),           \
+      mk(DepthFunc::LEqual, true, false, P, T), mk(DepthFunc::LEqual, true, true, P, T),         \
+      mk(DepthFunc::LEqual, false, false, P, T), mk(DepthFunc::LEqual, false, true, P, T)
+constexpr RasterKey kSpecialised[] = {GL_COMPAT_KEYS(false, 0), GL_COMPAT_KEYS(true, 0),
+                                      GL_COMPAT_KEYS(false, 1), GL_COMPAT_KEYS(true, 1)};
 #undef GL_COMPAT_KEYS
 
 template <RasterKey K>
@@ -370,7 +372,8 @@ constexpr auto kFmaTable = makeFmaTable(std::make_index_sequence<std::size(kSpec
 // Where a key would sit in kSpecialised (checked below), so selection is one comparison.
 constexpr size_t specialisedIndex(const RasterKey& k) {
   const size_t d = k.depthFunc == DepthFunc::Off ? 0 : k.depthFunc == DepthFunc::Less ? 1 : 2;
-  return (k.llvmpipeNumerics ? 12 : 0) + d * 4 + (k.smooth ? 0 : 2) + (k.perspective ? 1 : 0);
+  return (k.texUnits == 1 ? 24 : 0) + (k.llvmpipeNumerics ? 12 : 0) + d * 4 + (k.smooth ? 0 : 2) +
+         (k.perspective ? 1 : 0);
 }
 constexpr bool indexMatchesTable() {
   for (size_t i = 0; i < std::size(kSpecialised); ++i)
