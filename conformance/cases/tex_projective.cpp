@@ -204,6 +204,9 @@ CONF_CASE(texture_matrix_push_pop, "texture-matrix", 64, 64) {
   GLint depth = 0;
   glGetIntegerv(GL_TEXTURE_STACK_DEPTH, &depth);
   conf::record("texture_stack_depth", depth);
+  GLfloat m[16];
+  glGetFloatv(GL_TEXTURE_MATRIX, m);
+  conf::record("texture_matrix_after_pop_m12", m[12]);
 }
 
 // A texture matrix with a non-trivial last row makes q vary even for glTexCoord2f input.
