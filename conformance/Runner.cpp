@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "runner_common.h"
@@ -91,11 +92,38 @@ struct Options {
   int timeout = 120;  // seconds per case
 };
 
+// The texturing bar of issue 3, for every case carrying a texturing tag: max channel difference
+// <= 2/255 on >= 99.5 % of the compared pixels, mean <= 0.5/255, no pixel over 8/255.
+bool hasTextureTag(const std::string& tags) {
+  static const char* const kTags[] = {"tex-filter", "tex-wrap", "tex-format", "tex-env", "combine",
+                                      "multitexture", "lod", "mipmap", "projective", "texture-matrix",
+                                      "teximage-update", "pixel-store", "border", "npot",
+                                      "reduced-precision", "depth-texture"};
+  std::istringstream in(tags);
+  for (std::string t; in >> t;)
+    for (const char* k : kTags)
+      if (t == k) return true;
+  return false;
+}
+const Tolerance& textureBar() {
+  static const Tolerance t = [] {
+    Tolerance b;
+    b.maxDiff = 2;
+    b.maxOverFraction = 0.005;
+    b.maxMean = 0.5;
+    b.hardMax = 8;
+    b.line = "(texturing bar: max_diff 2 on 99.5 %, mean <= 0.5, none over 8)";
+    return b;
+  }();
+  return t;
+}
+
 void evaluateCase(CaseResult& r, const Options& opt, const SideRun& ours, const SideRun& ref,
                   const std::vector<SideRun>& opinions, const Manifests& man) {
   static const Tolerance kDefault;
   auto tolIt = man.tolerances.find(r.name);
   r.tolerance = tolIt == man.tolerances.end() ? nullptr : &tolIt->second;
+  if (!r.tolerance && hasTextureTag(r.tags)) r.tolerance = &textureBar();
   const Tolerance& tol = r.tolerance ? *r.tolerance : kDefault;
   auto xIt = man.xfail.find(r.name);
   r.xfail = xIt == man.xfail.end() ? nullptr : &xIt->second;
@@ -245,8 +273,12 @@ int main(int argc, char** argv) {
   std::vector<SideRun> opinions(opt.opinions.size());
   for (size_t i = 0; i < opinions.size(); ++i) {
     SideRun& s = opinions[i];
-    s.label = opt.opinions[i].first, s.exe = opt.refExe, s.dir = opt.out + "/" + s.label;
-    s.env = opt.refEnv;
+    // An opinion named ours-* runs our program (e.g. ours-exact: the exact profile, reported
+    // beside the gating llvmpipe profile, never gated); any other runs the reference's.
+    s.label = opt.opinions[i].first, s.dir = opt.out + "/" + s.label;
+    const bool oursSide = s.label.rfind("ours-", 0) == 0;
+    s.exe = oursSide ? opt.oursExe : opt.refExe;
+    s.env = oursSide ? Env{} : opt.refEnv;
     for (const auto& kv : opt.opinions[i].second) {
       auto it = std::find_if(s.env.begin(), s.env.end(), [&](const auto& e) { return e.first == kv.first; });
       if (it != s.env.end()) it->second = kv.second;
