@@ -148,51 +148,74 @@ uint8_t textureBits(const EnvArg* a, int n) {
 
 inline float clamp01(float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; }  // NaN -> 0
 
-const Quad4& sourceQuad(EnvSource s, const Quad4* textures, const Quad4& primary, const Quad4& prev,
-                        const Quad4& constant) {
-  static constexpr Quad4 kZero{};
-  static constexpr Quad4 kOne{{{1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}}};
-  switch (s) {
-    case EnvSource::Constant: return constant;
-    case EnvSource::Primary: return primary;
-    case EnvSource::Previous: return prev;
-    case EnvSource::Zero: return kZero;
-    case EnvSource::One: return kOne;
-    default: return textures[uint8_t(s) & (kEnvUnits - 1)];
-  }
-}
+// Where an argument's values come from: a quad (its first 12 floats are R, G, B lanes, v[3]
+// alpha), or the broadcast constant / zero / one, for which a quad is built only when read.
+struct Sources {
+  Sources(const EnvProgram& prog, const Quad4* t, const Quad4& pri, const Quad4& pre)
+      : textures(t), primary(&pri), prev(&pre), p(&prog) {}
+  const Quad4* textures;
+  const Quad4* primary;
+  const Quad4* prev;
+  const EnvProgram* p;
+  Quad4 broadcast[3];  // Constant, Zero, One; left unset (no per-call zeroing), filled on use
+  bool built[3] = {false, false, false};
 
-// One RGB argument, channel-major (out[c * 4 + lane]), as its operand takes it.
-void rgbArgument(const Quad4& q, EnvOperand op, float (&out)[12]) {
+  const Quad4& quad(EnvSource s) {
+    switch (s) {
+      case EnvSource::Primary: return *primary;
+      case EnvSource::Previous: return *prev;
+      case EnvSource::Constant: return fill(0, p->constant);
+      case EnvSource::Zero: { static constexpr float z[4] = {0, 0, 0, 0}; return fill(1, z); }
+      case EnvSource::One: { static constexpr float o[4] = {1, 1, 1, 1}; return fill(2, o); }
+      default: return textures[uint8_t(s) & (kEnvUnits - 1)];
+    }
+  }
+  const Quad4& fill(int k, const float* c) {
+    if (!built[k]) {
+      for (int ch = 0; ch < 4; ++ch)
+        for (int l = 0; l < 4; ++l) broadcast[k].v[ch][l] = c[ch];
+      built[k] = true;
+    }
+    return broadcast[k];
+  }
+};
+
+// One RGB argument as its operand takes it, channel-major (c * 4 + lane): a pointer straight
+// into the source for SRC_COLOR, else into `tmp`.
+const float* rgbArgument(const Quad4& q, EnvOperand op, float (&tmp)[12]) {
+  const float* rgb = &q.v[0][0];  // R, G, B lanes are the first 12 floats of the quad
+  const float* a = q.v[3];
   switch (op) {
-    case EnvOperand::Color:
-      for (int i = 0; i < 12; ++i) out[i] = q.v[i >> 2][i & 3];
-      break;
+    case EnvOperand::Color: return rgb;
     case EnvOperand::OneMinusColor:
-      for (int i = 0; i < 12; ++i) out[i] = 1.0f - q.v[i >> 2][i & 3];
+      for (int i = 0; i < 12; ++i) tmp[i] = 1.0f - rgb[i];
       break;
     case EnvOperand::Alpha:
-      for (int i = 0; i < 12; ++i) out[i] = q.v[3][i & 3];
+      for (int c = 0; c < 3; ++c)
+        for (int l = 0; l < 4; ++l) tmp[c * 4 + l] = a[l];
       break;
     case EnvOperand::OneMinusAlpha:
-      for (int i = 0; i < 12; ++i) out[i] = 1.0f - q.v[3][i & 3];
+      for (int c = 0; c < 3; ++c)
+        for (int l = 0; l < 4; ++l) tmp[c * 4 + l] = 1.0f - a[l];
       break;
   }
+  return tmp;
 }
 
-void alphaArgument(const Quad4& q, EnvOperand op, float (&out)[4]) {
+const float* alphaArgument(const Quad4& q, EnvOperand op, float (&tmp)[4]) {
   if (op == EnvOperand::OneMinusColor || op == EnvOperand::OneMinusAlpha) {
-    for (int l = 0; l < 4; ++l) out[l] = 1.0f - q.v[3][l];
-  } else {
-    for (int l = 0; l < 4; ++l) out[l] = q.v[3][l];
+    for (int l = 0; l < 4; ++l) tmp[l] = 1.0f - q.v[3][l];
+    return tmp;
   }
+  return q.v[3];
 }
 
 // r = f(a0, a1, a2) over N floats. The formulas and their evaluation order are the reference's
 // (GL 1.5 §3.8.13 Table 3.24; Mesa writes ADD_SIGNED as (a0 + a1) + (−½) and INTERPOLATE as
-// a0·a2 + a1·(1 − a2)). DOT3 is handled by the caller.
+// a0·a2 + a1·(1 − a2)). DOT3 is handled by the caller. r never aliases an argument.
 template <int N>
-void evalFunc(EnvFunc f, const float (&a0)[N], const float (&a1)[N], const float (&a2)[N], float (&r)[N]) {
+void evalFunc(EnvFunc f, const float* __restrict a0, const float* __restrict a1, const float* __restrict a2,
+              float (&r)[N]) {
   switch (f) {
     case EnvFunc::Replace:
       for (int i = 0; i < N; ++i) r[i] = a0[i];
@@ -229,7 +252,7 @@ void evalFunc(EnvFunc f, const float (&a0)[N], const float (&a1)[N], const float
 }
 
 // 4·Σ(a0 − ½)(a1 − ½), written as the reference does: dot(2·a0 − 1, 2·a1 − 1) over R, G, B.
-void dot3(const float (&a0)[12], const float (&a1)[12], float (&d)[4]) {
+void dot3(const float* a0, const float* a1, float (&d)[4]) {
   for (int l = 0; l < 4; ++l) {
     float s = (a0[l] * 2.0f + -1.0f) * (a1[l] * 2.0f + -1.0f);
     s = s + (a0[4 + l] * 2.0f + -1.0f) * (a1[4 + l] * 2.0f + -1.0f);
@@ -287,22 +310,22 @@ EnvProgram buildEnvProgram(const TexEnvState& env, GLenum baseFormat, int unit, 
 }
 
 void applyEnv(const EnvProgram& p, const Quad4* textures, const Quad4& primary, Quad4& prev) {
-  Quad4 constant;
-  for (int c = 0; c < 4; ++c)
-    for (int l = 0; l < 4; ++l) constant.v[c][l] = p.constant[c];
-
-  // Gather every argument before prev is overwritten (PREVIOUS may be any of them).
-  float ra[3][12] = {}, aa[3][4] = {};
-  for (int i = 0; i < p.rgbArgs && i < 3; ++i)
-    rgbArgument(sourceQuad(p.rgb[i].src, textures, primary, prev, constant), p.rgb[i].op, ra[i]);
-  for (int i = 0; i < p.alphaArgs && i < 3; ++i)
-    alphaArgument(sourceQuad(p.alpha[i].src, textures, primary, prev, constant), p.alpha[i].op, aa[i]);
-
+  Sources src(p, textures, primary, prev);
+  // Every argument is read (into rr / ar) before prev is written: PREVIOUS may be any of them.
+  float rtmp[3][12], atmp[3][4];
+  const float* ra[3];
+  const float* aa[3];
+  static constexpr float kUnread[12] = {};  // arguments the function does not read
+  for (int i = 0; i < 3; ++i) {
+    ra[i] = i < p.rgbArgs ? rgbArgument(src.quad(p.rgb[i].src), p.rgb[i].op, rtmp[i]) : kUnread;
+    aa[i] = i < p.alphaArgs ? alphaArgument(src.quad(p.alpha[i].src), p.alpha[i].op, atmp[i]) : kUnread;
+  }
   float rr[12], ar[4];
   if (p.rgbFunc == EnvFunc::Dot3Rgb || p.rgbFunc == EnvFunc::Dot3Rgba) {
     float d[4];
     dot3(ra[0], ra[1], d);
-    for (int i = 0; i < 12; ++i) rr[i] = d[i & 3];
+    for (int c = 0; c < 3; ++c)
+      for (int l = 0; l < 4; ++l) rr[c * 4 + l] = d[l];
     if (p.dot3Alpha)
       for (int l = 0; l < 4; ++l) ar[l] = d[l];
   } else {
@@ -313,7 +336,8 @@ void applyEnv(const EnvProgram& p, const Quad4* textures, const Quad4& primary, 
   // Scale, then clamp once (SPEC_NOTES 2: clamping before a positive scale as well changes
   // nothing, so one clamp at the end is the reference's result).
   const float rs = p.rgbScale, as = p.alphaScale;
-  for (int i = 0; i < 12; ++i) prev.v[i >> 2][i & 3] = clamp01(rr[i] * rs);
+  float* out = &prev.v[0][0];
+  for (int i = 0; i < 12; ++i) out[i] = clamp01(rr[i] * rs);
   for (int l = 0; l < 4; ++l) prev.v[3][l] = clamp01(ar[l] * as);
 }
 
