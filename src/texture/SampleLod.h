@@ -135,9 +135,10 @@ inline MipPair linearMipLevels(float lambda, int base, int q) {
   return p;
 }
 
-// The 8-bit weight llvmpipe's AoS path blends two levels with: trunc(frac·256) (M18
-// lp_bld_sample_aos.c reading; agrees with the measured λ = 1.25 → 53/255, 1.75 → 180/255 of
-// SPEC_NOTES 0 on 0/255 levels).
+// The 8-bit weight llvmpipe's AoS path blends two levels with: trunc(frac·256). Probed on Mesa
+// 22.3.6 with black/white levels 0/1 and λ·256 = k + 0.7 from geometry: k = 50 → 50/255 and
+// k = 100 → 100/255 (rounding would give 51, 101); the float path (GL_CLAMP) gave 51. Agrees
+// with SPEC_NOTES 0's λ = 1.25 → 53/255, 1.75 → 180/255.
 inline int aosMipWeight(float frac) {
   int w = int(frac * 256.0f);
   return w < 0 ? 0 : (w > 255 ? 255 : w);

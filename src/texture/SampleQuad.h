@@ -89,6 +89,13 @@ void sampleQuad(const SamplerView& v, const float (&c)[3][4], float (&out)[4][4]
   }
 }
 
+// What the reference returns for a view with MAX_LEVEL < BASE_LEVEL and a non-mipmap filter
+// (probed, see buildSamplerView): zero in every channel.
+inline void sampleQuadZero(const SamplerView&, const float (&)[3][4], float (&out)[4][4], SampleCounters&) {
+  for (auto& ch : out)
+    for (float& x : ch) x = 0.0f;
+}
+
 // Depth textures: one generic instance per dims and profile; the filters and wraps are read from
 // the view (depth sampling is rare and never on the reference's 8-bit path). The result is
 // expanded by DEPTH_TEXTURE_MODE: LUMINANCE (D,D,D,1), INTENSITY (D,D,D,D), ALPHA (0,0,0,D).

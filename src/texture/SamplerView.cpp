@@ -113,6 +113,11 @@ bool buildSamplerView(const TextureObject& tex, float unitLodBias, bool llvmpipe
   // base's internal format. MAX_LEVEL < BASE_LEVEL is mipmap-incomplete (as Mesa's
   // _mesa_test_texobj_completeness: it leaves NEAREST / LINEAR sampling of the base working).
   int q = base;
+  // Measured on Mesa 22.3.6 (llvmpipe): MAX_LEVEL < BASE_LEVEL with MIN = LINEAR (or NEAREST)
+  // leaves the unit enabled and samples (0, 0, 0, 0) everywhere (a sampler view whose last level
+  // precedes its first); with a mipmap filter the unit is off. The spec only needs the base level
+  // there, which the exact profile samples.
+  const bool zeroView = !v.mipmapped && sp.maxLevel < base && llvmpipe;
   if (v.mipmapped) {
     if (sp.maxLevel < base) return false;
     int p = base, m = std::max(bw, std::max(bh, bd));
@@ -175,7 +180,7 @@ bool buildSamplerView(const TextureObject& tex, float unitLodBias, bool llvmpipe
   v.minLod = minLod;
   v.maxLod = maxLod;
 
-  v.sample = sample::selectSampleFn(v);
+  v.sample = zeroView ? &sample::sampleQuadZero : sample::selectSampleFn(v);
   *out = v;
   return true;
 }

@@ -461,6 +461,12 @@ TEST(SamplerCompleteness, Rules) {
   EXPECT_FALSE(buildSamplerView(b, 0, false, false, &v));
   setFilters(b, GL_LINEAR, GL_NEAREST);
   EXPECT_TRUE(buildSamplerView(b, 0, false, false, &v));
+  Quad z = sampleAt(v, quadAt(0.5f, 0.5f));
+  EXPECT_EQ(to8(z.out[0][0]), 10 * 2);  // exact: the base level (level 1 is grey 20)
+  // llvmpipe profile: the reference samples (0, 0, 0, 0) there (probed on Mesa 22.3.6).
+  EXPECT_TRUE(buildSamplerView(b, 0, true, false, &v));
+  z = sampleAt(v, quadAt(0.5f, 0.5f));
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(z.out[c][0], 0.0f);
   // No base image, a base level beyond the array, a cube map: incomplete.
   TextureObject e;
   EXPECT_FALSE(buildSamplerView(e, 0, false, false, &v));
