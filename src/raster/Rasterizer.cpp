@@ -140,7 +140,12 @@ inline void textureStage(const K& key, const Setup& s, lanes::F4 fx, lanes::F4 f
   Quad4 primary, prev;
   for (int c = 0; c < 4; ++c) hn::StoreU(rgba[c], lanes::DF(), primary.v[c]);
   prev = primary;
-  for (unsigned m = key.texUnits(); m; m &= m - 1) applyEnv(tu.env[__builtin_ctz(m)], texel, primary, prev);
+  for (unsigned m = key.texUnits(); m; m &= m - 1) {
+    const int u = __builtin_ctz(m);
+    const EnvProgram& env = tu.env[u];
+    if (env.fast.on) applyEnvFast(env.fast, texel[u], prev);  // REPLACE / MODULATE, inline
+    else applyEnv(env, texel, primary, prev);
+  }
   for (int c = 0; c < 4; ++c) rgba[c] = hn::LoadU(lanes::DF(), prev.v[c]);
 }
 

@@ -13,6 +13,7 @@
 #include "raster/Numeric.h"
 #include "state/Context.h"
 #include "state/TextureApi.h"
+#include "texture/GenerateMipmap.h"
 #include "texture/Unpack.h"
 
 using namespace gl_compat;
@@ -117,9 +118,10 @@ bool defineImage(Context& c, TextureObject& obj, int level, GLint internalFormat
   return true;
 }
 
-void noteGenerateMipmap(const TextureObject& obj, int level) {
+// GL_GENERATE_MIPMAP (§3.8.8): a change to the base level rebuilds the levels below it.
+void noteGenerateMipmap(Context& c, TextureObject& obj, int level) {
   if (obj.sampler.generateMipmap && level == obj.sampler.baseLevel && obj.sampler.baseLevel < obj.sampler.maxLevel)
-    reportMissingOnce("GL_GENERATE_MIPMAP (the levels are not regenerated)");
+    if (!generateMipmaps(obj, c.profile == GL_COMPAT_PROFILE_LLVMPIPE)) c.recordError(GL_OUT_OF_MEMORY);
 }
 
 void texImage(int dims, GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
@@ -171,7 +173,7 @@ void texImage(int dims, GLenum target, GLint level, GLint internalFormat, GLsize
     unpackImage(m, ctx->st.tex.transfer, format, type, pixels, w, h, d, obj->levels[size_t(level)], 0, 0, 0,
                 dims == 3);
   }
-  noteGenerateMipmap(*obj, level);
+  noteGenerateMipmap(*ctx, *obj, level);
   ctx->markDirty(kDirtyTexture);
 }
 
@@ -210,6 +212,8 @@ void texSubImage(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z
   if (!pixels || w == 0 || h == 0 || d == 0) return;
   unpackImage(ctx->st.unpack, ctx->st.tex.transfer, format, type, pixels, w, dims >= 2 ? h : 1, dims == 3 ? d : 1,
               *img, x, dims >= 2 ? y : 0, dims == 3 ? z : 0, dims == 3);
+  bool proxy = false;
+  if (TextureObject* obj = imageTargetObject(*ctx, target, dims, &proxy)) noteGenerateMipmap(*ctx, *obj, level);
   ctx->markDirty(kDirtyTexture);
 }
 
@@ -292,7 +296,7 @@ void copyTexImage(int dims, GLenum target, GLint level, GLenum internalFormat, G
   if (!defineImage(*ctx, *obj, level, GLint(internalFormat), fmt, w, h, 1)) return;
   // The border pixels of the rectangle are dropped with the border (SPEC_NOTES 0).
   if (w > 0 && h > 0) copyRect(*ctx, obj->levels[size_t(level)], x + b, dims == 2 ? y + b : y, w, h, 0, 0, 0);
-  noteGenerateMipmap(*obj, level);
+  noteGenerateMipmap(*ctx, *obj, level);
   ctx->markDirty(kDirtyTexture);
 }
 
@@ -309,6 +313,8 @@ void copyTexSubImage(int dims, GLenum target, GLint level, GLint xoff, GLint yof
   if (!copySourceOk(*ctx, img->fmt.isDepth())) return;
   if (w == 0 || h == 0) return;
   copyRect(*ctx, *img, x, y, w, dims >= 2 ? h : 1, xoff, dims >= 2 ? yoff : 0, dims == 3 ? zoff : 0);
+  bool proxy = false;
+  if (TextureObject* obj = imageTargetObject(*ctx, target, dims, &proxy)) noteGenerateMipmap(*ctx, *obj, level);
   ctx->markDirty(kDirtyTexture);
 }
 

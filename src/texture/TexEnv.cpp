@@ -262,6 +262,32 @@ void dot3(const float* a0, const float* a1, float (&d)[4]) {
 
 }  // namespace
 
+namespace {
+// Whether p is one applyEnvFast runs (TexEnv.h): per half, REPLACE of this unit's texture or of
+// PREVIOUS, or MODULATE of the two, with the plain operand (colour for RGB, alpha for alpha)
+// and no scale.
+bool fastTerm(EnvFunc f, const EnvArg* a, int nargs, EnvOperand plain, EnvSource own, EnvTerm* out) {
+  auto is = [&](const EnvArg& x, EnvSource s) { return x.src == s && x.op == plain; };
+  if (f == EnvFunc::Replace && nargs >= 1) {
+    if (is(a[0], own)) return *out = EnvTerm::Texture, true;
+    if (is(a[0], EnvSource::Previous)) return *out = EnvTerm::Previous, true;
+    return false;
+  }
+  if (f == EnvFunc::Modulate && nargs >= 2 &&
+      ((is(a[0], own) && is(a[1], EnvSource::Previous)) || (is(a[0], EnvSource::Previous) && is(a[1], own))))
+    return *out = EnvTerm::TextureTimesPrevious, true;
+  return false;
+}
+EnvFastPath fastPathOf(const EnvProgram& p, int unit) {
+  EnvFastPath f;
+  const EnvSource own = EnvSource(int(EnvSource::Texture0) + unit);
+  f.on = p.rgbScale == 1.0f && p.alphaScale == 1.0f && !p.dot3Alpha &&
+         fastTerm(p.rgbFunc, p.rgb, p.rgbArgs, EnvOperand::Color, own, &f.rgb) &&
+         fastTerm(p.alphaFunc, p.alpha, p.alphaArgs, EnvOperand::Alpha, own, &f.alpha);
+  return f;
+}
+}  // namespace
+
 EnvProgram buildEnvProgram(const TexEnvState& env, GLenum baseFormat, int unit, uint32_t unitsUsable) {
   EnvProgram p;
   if (unit < 0 || unit >= kEnvUnits) unit = 0;  // defensive: never index outside the units
@@ -306,6 +332,7 @@ EnvProgram buildEnvProgram(const TexEnvState& env, GLenum baseFormat, int unit, 
     }
   }
   p.texturesRead = uint8_t(textureBits(p.rgb, p.rgbArgs) | textureBits(p.alpha, p.alphaArgs));
+  p.fast = fastPathOf(p, unit);
   return p;
 }
 

@@ -54,6 +54,16 @@ struct EnvArg {
   EnvOperand op = EnvOperand::Color;
 };
 
+// The programs most scenes run — each of RGB and alpha is the unit's texel, the previous colour,
+// or their product (the legacy REPLACE and MODULATE on every base format) — recognised when the
+// program is built, so the fragment pipeline can run them inline (applyEnvFast) with exactly
+// applyEnv's arithmetic.
+enum class EnvTerm : uint8_t { Texture, Previous, TextureTimesPrevious };
+struct EnvFastPath {
+  bool on = false;
+  EnvTerm rgb = EnvTerm::TextureTimesPrevious, alpha = EnvTerm::TextureTimesPrevious;
+};
+
 // A unit's environment, validated for the base format of the texture it samples.
 struct EnvProgram {
   EnvFunc rgbFunc = EnvFunc::Modulate, alphaFunc = EnvFunc::Modulate;
@@ -65,6 +75,7 @@ struct EnvProgram {
                                    // scaled by alphaScale, as the reference does)
   // Which sources are read, so the pipeline samples a TEXTUREn crossbar source only once.
   uint8_t texturesRead = 0;        // bit n: TEXTUREn (GL_TEXTURE itself included)
+  EnvFastPath fast;                // set when the program is one applyEnvFast runs
 };
 
 // The unit's program for a texture of `baseFormat` (ALPHA, LUMINANCE, LUMINANCE_ALPHA,
@@ -86,5 +97,21 @@ struct Quad4 {
 // sampled colour (only the ones the program reads are looked at). Every stage's result is
 // clamped to [0, 1] (SPEC_NOTES 2).
 void applyEnv(const EnvProgram& p, const Quad4* textures, const Quad4& primary, Quad4& prev);
+
+// applyEnv for a program with fast.on, given the unit's own texel: the same operations in the
+// same order (a product, or a copy, then the clamp), so the same bits.
+inline float envClamp01(float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; }  // NaN -> 0
+inline void applyEnvFast(const EnvFastPath& f, const Quad4& tex, Quad4& prev) {
+  auto term = [&](EnvTerm t, int c) {
+    for (int l = 0; l < 4; ++l) {
+      const float v = t == EnvTerm::Texture ? tex.v[c][l]
+                      : t == EnvTerm::Previous ? prev.v[c][l]
+                                               : tex.v[c][l] * prev.v[c][l];
+      prev.v[c][l] = envClamp01(v);
+    }
+  };
+  for (int c = 0; c < 3; ++c) term(f.rgb, c);
+  term(f.alpha, 3);
+}
 
 }  // namespace gl_compat

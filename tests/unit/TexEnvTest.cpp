@@ -762,4 +762,51 @@ TEST_F(TexEnvApi, QueryErrorsWriteNothing) {
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
 
+// The inline fast path (applyEnvFast) runs exactly the programs it claims, with applyEnv's bits:
+// every legacy mode on every base format and unit, plus combine programs that happen to be
+// REPLACE/MODULATE of the texture and PREVIOUS, on random colours including values outside
+// [0, 1] and NaN.
+TEST(TexEnvFastPath, MatchesApplyEnvBitForBit) {
+  const GLenum modes[] = {GL_REPLACE, GL_MODULATE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE};
+  const GLenum formats[] = {GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA};
+  gltest::Rng rng(7);
+  int fastPrograms = 0;
+  for (GLenum mode : modes)
+    for (GLenum fmt : formats)
+      for (int unit = 0; unit < 3; ++unit) {
+        TexEnvState env;
+        env.mode = mode;
+        env.color[0] = 0.25f;
+        env.color[3] = 0.75f;
+        if (mode == GL_COMBINE) {
+          env.combine.rgbFunc = unit == 1 ? GL_REPLACE : GL_MODULATE;
+          env.combine.srcRgb[0] = unit == 2 ? GL_PREVIOUS : GL_TEXTURE;
+          env.combine.srcRgb[1] = unit == 2 ? GL_TEXTURE : GL_PREVIOUS;
+        }
+        const EnvProgram p = buildEnvProgram(env, fmt, unit, 0x7);
+        const bool expectFast = (mode == GL_REPLACE || mode == GL_MODULATE || mode == GL_COMBINE);
+        if (expectFast) {
+          EXPECT_TRUE(p.fast.on) << mode << " " << fmt << " unit " << unit;
+        }
+        if (!p.fast.on) continue;
+        ++fastPrograms;
+        for (int trial = 0; trial < 50; ++trial) {
+          Quad4 tex[8], primary, prev;
+          auto fill = [&](Quad4& q) {
+            for (auto& ch : q.v)
+              for (float& x : ch) x = float(rng.uniform(-0.25, 1.25));
+          };
+          for (auto& t : tex) fill(t);
+          fill(primary);
+          fill(prev);
+          if (trial == 0) tex[unit].v[1][2] = std::nanf("");
+          Quad4 a = prev, b = prev;
+          applyEnv(p, tex, primary, a);
+          applyEnvFast(p.fast, tex[unit], b);
+          EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << mode << " " << fmt << " unit " << unit;
+        }
+      }
+  EXPECT_GE(fastPrograms, 3 * 6 * 3);
+}
+
 }  // namespace
