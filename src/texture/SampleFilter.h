@@ -1,8 +1,9 @@
 // src/texture/SampleFilter.h — one level of a texture filtered at the four lanes of a quad:
 // NEAREST and LINEAR (bilinear / trilinear within the level) for 1D, 2D and 3D images
 // (SPEC_NOTES 3.3; GL 1.5 §3.8.8), in two arithmetics:
-// - float (both profiles): texels read as x/255, the border colour for indices outside the
-//   image, lerps a + α·(b − a) in float, x first, then y, then z;
+// - float (both profiles): lerps a + α·(b − a) in float, x first, then y, then z, on the raw
+//   byte values 0..255 (the border colour scaled by 255 for indices outside the image); the
+//   caller divides by 255 once at the end (exactly x/255 for a texel read unfiltered);
 // - 8-bit (llvmpipe profile, "AoS": unorm8 storage, REPEAT/CLAMP_TO_EDGE, no compare): the
 //   rounding lerps of SampleWrap.h on bytes, x first, then y, then z (SPEC_NOTES 0, 7.6).
 // Depth textures (GL 1.4 §3.8.14) compare r against each texel before filtering, as the
@@ -11,14 +12,12 @@
 #include <cstdint>
 #include <cstring>
 
+#include "texture/SampleKinds.h"
 #include "texture/SampleWrap.h"
 #include "texture/SamplerView.h"
 
 namespace gl_compat::sample {
 
-// Which wrap functions an instance is built with: all axes REPEAT, all CLAMP_TO_EDGE, or each
-// axis's mode read from the view once per axis and quad (the only class with border texels).
-enum class WrapClass : uint8_t { Repeat, Edge, Generic };
 
 // x/255 rounded once, for every byte (the spec's and the reference's unorm8 → float).
 struct Unorm8Table {
@@ -58,23 +57,23 @@ inline bool inside(const LevelView& L, int x, int y, int z) {
   return unsigned(x) < unsigned(L.w) && unsigned(y) < unsigned(L.h) && unsigned(z) < unsigned(L.d);
 }
 
-// One texel as floats; outside the image the (format-expanded) border colour.
+// One texel as floats 0..255; outside the image the (format-expanded) border colour · 255.
 template <bool MayBorder>
 inline void fetchF(const SamplerView& v, const LevelView& L, int x, int y, int z, float (&o)[4]) {
   if constexpr (MayBorder) {
     if (!inside(L, x, y, z)) {
-      for (int c = 0; c < 4; ++c) o[c] = v.border[c];
+      for (int c = 0; c < 4; ++c) o[c] = v.border[c] * 255.0f;
       return;
     }
   }
   const uint8_t* p = texelPtr(L, x, y, z);
-  for (int c = 0; c < 4; ++c) o[c] = kUnorm8.v[p[c]];
+  for (int c = 0; c < 4; ++c) o[c] = float(p[c]);
 }
 
 inline float lerpF(float a, float b, float w) { return a + w * (b - a); }
 
 // ---- float path, colour ----
-// out[c][lane] for the lanes of the quad, from level L.
+// out[c][lane] · 255 for the lanes of the quad, from level L.
 template <int D, bool Linear, WrapClass WC>
 inline void levelFloat(const SamplerView& v, const LevelView& L, const float (&crd)[3][4], float (&out)[4][4]) {
   constexpr bool kBorder = WC == WrapClass::Generic;

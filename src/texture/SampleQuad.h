@@ -8,13 +8,11 @@
 
 #include "texture/SampleFilter.h"
 #include "texture/SampleLod.h"
+#include "texture/SampleSimd.h"
 #include "texture/SamplerView.h"
 
 namespace gl_compat::sample {
 
-// Exact: float filtering, exact λ. LlvmFloat: llvmpipe's λ and rules with its float (SoA)
-// filter. LlvmAos: llvmpipe's λ and rules with its 8-bit filter.
-enum class Arith : uint8_t { Exact, LlvmFloat, LlvmAos };
 
 constexpr bool isMipmap(Filter f) { return f >= Filter::NearestMipmapNearest; }
 constexpr bool innerLinear(Filter f) {
@@ -25,19 +23,25 @@ constexpr bool mipLinear(Filter f) { return f == Filter::NearestMipmapLinear || 
 template <Arith A>
 using Acc = std::conditional_t<A == Arith::LlvmAos, int, float>;
 
+// One level at the quad's lanes, in the 0..255 domain: the SIMD code for 2D REPEAT /
+// CLAMP_TO_EDGE (SampleSimd.h), the scalar code otherwise; both compute the same bits.
 template <int D, bool Linear, WrapClass WC, Arith A>
 inline void sampleLevel(const SamplerView& v, int level, const float (&c)[3][4], Acc<A> (&o)[4][4]) {
-  if constexpr (A == Arith::LlvmAos) level8<D, Linear, WC>(v, v.level[level], c, o);
-  else levelFloat<D, Linear, WC>(v, v.level[level], c, o);
+  constexpr bool kSimd = D == 2 && WC != WrapClass::Generic;
+  if constexpr (A == Arith::LlvmAos) {
+    if constexpr (kSimd) simd::level8x2D<Linear, WC>(v.level[level], c, o);
+    else level8<D, Linear, WC>(v, v.level[level], c, o);
+  } else {
+    if constexpr (kSimd) simd::levelFloat2D<Linear, WC>(v.level[level], c, o);
+    else levelFloat<D, Linear, WC>(v, v.level[level], c, o);
+  }
 }
 
+// The 0..255 results as colours: x / 255 (exactly the unorm8 value for a byte).
 template <Arith A>
 inline void finish(const Acc<A> (&acc)[4][4], float (&out)[4][4]) {
   for (int ch = 0; ch < 4; ++ch)
-    for (int l = 0; l < 4; ++l) {
-      if constexpr (A == Arith::LlvmAos) out[ch][l] = kUnorm8.v[acc[ch][l] & 255];
-      else out[ch][l] = acc[ch][l];
-    }
+    for (int l = 0; l < 4; ++l) out[ch][l] = float(acc[ch][l]) / 255.0f;
 }
 
 template <int D, Filter MinF, Filter MagF, WrapClass WC, Arith A>
@@ -87,13 +91,6 @@ void sampleQuad(const SamplerView& v, const float (&c)[3][4], float (&out)[4][4]
     }
     finish<A>(acc, out);
   }
-}
-
-// What the reference returns for a view with MAX_LEVEL < BASE_LEVEL and a non-mipmap filter
-// (probed, see buildSamplerView): zero in every channel.
-inline void sampleQuadZero(const SamplerView&, const float (&)[3][4], float (&out)[4][4], SampleCounters&) {
-  for (auto& ch : out)
-    for (float& x : ch) x = 0.0f;
 }
 
 // Depth textures: one generic instance per dims and profile; the filters and wraps are read from

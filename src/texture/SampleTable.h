@@ -2,7 +2,8 @@
 // samplers chosen at validation). The tables are split by dims over SampleTable2D.cpp (the
 // common case, with REPEAT / CLAMP_TO_EDGE specialisations) and SampleTable13.cpp.
 #pragma once
-#include "texture/SampleQuad.h"
+#include "texture/SampleKinds.h"
+#include "texture/SamplerView.h"
 
 namespace gl_compat::sample {
 
@@ -13,5 +14,9 @@ SampleQuadFn selectSampleFn(const SamplerView& v);
 SampleQuadFn sampleFn2D(Filter minF, Filter magF, WrapClass wc, Arith a);
 SampleQuadFn sampleFn1D3D(int dims, Filter minF, Filter magF, Arith a);
 SampleQuadFn sampleFnDepth(int dims, bool llvm);
+
+// What the reference returns for a view with MAX_LEVEL < BASE_LEVEL and a non-mipmap filter
+// (probed, see buildSamplerView): zero in every channel.
+void sampleQuadZero(const SamplerView& v, const float (&coord)[3][4], float (&out)[4][4], SampleCounters& k);
 
 }  // namespace gl_compat::sample

@@ -19,6 +19,11 @@ SampleQuadFn sampleFn2D(Filter minF, Filter magF, WrapClass wc, Arith a) {
   return kTable2D[int(a)][int(wc)][filterIndex(minF, magF)];
 }
 
+void sampleQuadZero(const SamplerView&, const float (&)[3][4], float (&out)[4][4], SampleCounters&) {
+  for (auto& ch : out)
+    for (float& x : ch) x = 0.0f;
+}
+
 SampleQuadFn sampleFnDepth(int dims, bool llvm) {
   if (dims == 1) return llvm ? &sampleQuadDepth<1, true> : &sampleQuadDepth<1, false>;
   if (dims == 3) return llvm ? &sampleQuadDepth<3, true> : &sampleQuadDepth<3, false>;

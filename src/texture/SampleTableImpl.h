@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "texture/SampleQuad.h"
+#include "texture/SampleTable.h"
 
 namespace gl_compat::sample {
 

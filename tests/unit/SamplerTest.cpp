@@ -610,3 +610,56 @@ TEST(SamplerRobustness, HugeRepeatStillAddressesTexels) {
 }
 
 }  // namespace
+
+// ------------------------------------------------------------------------------------------
+// The SIMD instances (2D, REPEAT / CLAMP_TO_EDGE) against the scalar per-axis instance: the same
+// bits for every filter pair, both arithmetics of each profile, on random and edge coordinates.
+#include "texture/SampleTable.h"
+
+namespace {
+
+TEST(SamplerSimd, BitIdenticalToScalar) {
+  using namespace gl_compat::sample;
+  uint32_t rng = 12345;
+  auto next = [&] { rng = rng * 1664525u + 1013904223u; return rng; };
+  for (int npot = 0; npot < 2; ++npot) {
+    const int n = npot ? 13 : 16;
+    TextureObject t = makeTex(kTex2D, n, npot ? 7 : 16, 1, 5, [&](int, int, int, int) { return next(); });
+    for (GLenum wrap : {GL_REPEAT, GL_CLAMP_TO_EDGE})
+      for (int fi = 0; fi < 12; ++fi)
+        for (int prof = 0; prof < 2; ++prof) {
+          const GLenum mins[6] = {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+                                  GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR};
+          setFilters(t, mins[fi / 2], (fi & 1) ? GL_LINEAR : GL_NEAREST);
+          t.sampler.wrapS = t.sampler.wrapT = wrap;
+          SamplerView v;
+          if (!buildSamplerView(t, 0, prof == 1, false, &v)) continue;  // NPOT chain ends early
+          const Arith a = prof ? Arith::LlvmAos : Arith::Exact;
+          const SampleQuadFn generic = sampleFn2D(v.minFilter, v.magFilter, WrapClass::Generic, a);
+          ASSERT_NE(generic, v.sample);
+          for (int k = 0; k < 400; ++k) {
+            Quad q;
+            const float scale = float(next() % 1000) / 100.0f - 2.0f;
+            const float s0 = float(int(next() % 20000) - 10000) / 1000.0f, t0 = float(int(next() % 20000) - 10000) / 1000.0f;
+            for (int i = 0; i < 4; ++i) {
+              q.c[0][i] = s0 + float(i & 1) * scale / float(n);
+              q.c[1][i] = t0 + float(i >> 1) * scale * 0.7f / float(n);
+            }
+            if (k % 50 == 0) q.c[0][1] = std::nanf("");
+            if (k % 50 == 1) q.c[1][2] = 1e30f;
+            Quad a1 = q, a2 = q;
+            SampleCounters c1, c2;
+            v.sample(v, a1.c, a1.out, c1);
+            generic(v, a2.c, a2.out, c2);
+            for (int c = 0; c < 4; ++c)
+              for (int i = 0; i < 4; ++i)
+                ASSERT_EQ(a1.out[c][i], a2.out[c][i]) << "wrap " << wrap << " filters " << fi << " profile " << prof
+                                                      << " s " << q.c[0][i] << " t " << q.c[1][i];
+            EXPECT_EQ(c1.lodQuads, c2.lodQuads);
+            EXPECT_EQ(c1.mipQuads, c2.mipQuads);
+          }
+        }
+  }
+}
+
+}  // namespace
