@@ -124,15 +124,19 @@ inline void textureStage(const K& key, const Setup& s, lanes::F4 fx, lanes::F4 f
   SampleCounters counters;
   for (unsigned m = key.texUnits(); m; m &= m - 1) {
     const int u = __builtin_ctz(m);
-    F4 c[4];
-    for (int k = 0; k < 4; ++k) {
-      c[k] = evalPlane(key, s.tex[u][k], fx, fy);
-      if (key.perspective()) c[k] = hn::Mul(c[k], w);
-    }
-    const F4 oneOverQ = hn::Div(lanes::splat(1.0f), c[3]);
-    alignas(16) float coord[3][4];
-    for (int k = 0; k < 3; ++k) hn::Store(hn::Mul(c[k], oneOverQ), lanes::DF(), coord[k]);
-    tu.view[u].sample(tu.view[u], coord, texel[u].v, counters);
+    const SamplerView& view = tu.view[u];
+    // r is read only by 3D textures and depth comparisons; q = 1 at every vertex needs no
+    // divide (exact profile; the reference always divides, so the llvmpipe profile does too).
+    const int nc = view.dims == 3 || view.depth ? 3 : 2;
+    const bool divide = !((s.texQ1 >> u) & 1u);
+    auto interp = [&](int k) {
+      const F4 v = evalPlane(key, s.tex[u][k], fx, fy);
+      return key.perspective() ? hn::Mul(v, w) : v;
+    };
+    alignas(16) float coord[3][4] = {};
+    const F4 oneOverQ = divide ? hn::Div(lanes::splat(1.0f), interp(3)) : lanes::splat(1.0f);
+    for (int k = 0; k < nc; ++k) hn::Store(divide ? hn::Mul(interp(k), oneOverQ) : interp(k), lanes::DF(), coord[k]);
+    view.sample(view, coord, texel[u].v, counters);
     ++st.texCoordQuads;
   }
   st.lodQuads += counters.lodQuads;
@@ -606,6 +610,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
   }
   for (unsigned m = key.texUnits; m; m &= m - 1) {
     const int u = __builtin_ctz(m);
+    if (v0.tex[u][3] == 1.0f && v1.tex[u][3] == 1.0f && v2.tex[u][3] == 1.0f) s.texQ1 |= uint8_t(1u << u);
     for (int k = 0; k < 4; ++k)
       s.tex[u][k] = key.perspective
                         ? makePlane(px, py, det, v0.tex[u][k] * v0.oow, v1.tex[u][k] * v1.oow, v2.tex[u][k] * v2.oow)

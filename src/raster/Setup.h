@@ -25,6 +25,7 @@ struct Setup {
   Plane z, oow, col[4];      // col is col*oow when perspective
   Plane tex[8][4];           // (s, t, r, q) of the units in key.texUnits, *oow when perspective
   const struct TextureUniforms* texU = nullptr;  // the draw's samplers (RasterState::tex)
+  uint8_t texQ1 = 0;         // exact profile: bit u set when q = 1 at all three vertices (no divide)
   float flat[4];
   int yFlip = 0;             // llvmpipe numerics: planes take y-down rows yFlip - py
 };

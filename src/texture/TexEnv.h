@@ -100,18 +100,31 @@ void applyEnv(const EnvProgram& p, const Quad4* textures, const Quad4& primary, 
 
 // applyEnv for a program with fast.on, given the unit's own texel: the same operations in the
 // same order (a product, or a copy, then the clamp), so the same bits.
-inline float envClamp01(float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; }  // NaN -> 0
+// The clamp in two steps, each the pattern x86 max/min instructions implement (NaN -> 0, as
+// applyEnv's clamp), so the loops below vectorise.
+inline float envClamp01(float x) {
+  const float m = x > 0.0f ? x : 0.0f;
+  return m < 1.0f ? m : 1.0f;
+}
+template <int First, int Count>
+inline void applyEnvTerm(EnvTerm t, const Quad4& tex, Quad4& prev) {
+  float* __restrict p = &prev.v[First][0];
+  const float* __restrict s = &tex.v[First][0];
+  switch (t) {
+    case EnvTerm::Texture:
+      for (int i = 0; i < Count * 4; ++i) p[i] = envClamp01(s[i]);
+      break;
+    case EnvTerm::Previous:
+      for (int i = 0; i < Count * 4; ++i) p[i] = envClamp01(p[i]);
+      break;
+    case EnvTerm::TextureTimesPrevious:
+      for (int i = 0; i < Count * 4; ++i) p[i] = envClamp01(s[i] * p[i]);
+      break;
+  }
+}
 inline void applyEnvFast(const EnvFastPath& f, const Quad4& tex, Quad4& prev) {
-  auto term = [&](EnvTerm t, int c) {
-    for (int l = 0; l < 4; ++l) {
-      const float v = t == EnvTerm::Texture ? tex.v[c][l]
-                      : t == EnvTerm::Previous ? prev.v[c][l]
-                                               : tex.v[c][l] * prev.v[c][l];
-      prev.v[c][l] = envClamp01(v);
-    }
-  };
-  for (int c = 0; c < 3; ++c) term(f.rgb, c);
-  term(f.alpha, 3);
+  applyEnvTerm<0, 3>(f.rgb, tex, prev);
+  applyEnvTerm<3, 1>(f.alpha, tex, prev);
 }
 
 }  // namespace gl_compat
