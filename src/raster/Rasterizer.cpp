@@ -153,6 +153,24 @@ inline void textureStage(const K& key, const Setup& s, lanes::F4 fx, lanes::F4 f
   for (int c = 0; c < 4; ++c) rgba[c] = hn::LoadU(lanes::DF(), prev.v[c]);
 }
 
+// Stores the live lanes of v at base[row0..row0+1] and base[row1..row1+1]. A whole quad is two
+// 8-byte stores; a partial one stores lane by lane, since a dead lane may lie outside the
+// buffer or in another tile (TileBinner.h).
+inline void storeQuadLive(uint32_t* base, size_t row0, size_t row1, lanes::U4 v, unsigned live) {
+  namespace hn = lanes::hn;
+  if (live == 0xF) {
+    hn::StoreU(hn::LowerHalf(lanes::DU2(), v), lanes::DU2(), base + row0);
+    hn::StoreU(hn::UpperHalf(lanes::DU2(), v), lanes::DU2(), base + row1);
+    return;
+  }
+  alignas(16) uint32_t out[4];
+  hn::Store(v, lanes::DU(), out);
+  if (live & 1) base[row0] = out[0];
+  if (live & 2) base[row0 + 1] = out[1];
+  if (live & 4) base[row1] = out[2];
+  if (live & 8) base[row1 + 1] = out[3];
+}
+
 // One 2x2 quad: lanes 0..3 are (x,y), (x+1,y), (x,y+1), (x+1,y+1) (raster/Lanes.h). The
 // stages run in the order of GL 1.5 chapters 3.8–4.1; a stage the key turns off compiles
 // away. Each stage computes all four lanes and masks the result with `live`.
@@ -205,14 +223,15 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
     }
     live &= pass;
     if (!live) return;
-    if (key.depthWrite()) {
+    if (key.depthWrite() && !key.depth16()) {
+      storeQuadLive(fb.depth32.data(), row0, row1, zi, live);
+    } else if (key.depthWrite()) {
       alignas(16) uint32_t zw[4];
       hn::Store(zi, lanes::DU(), zw);
       const size_t idx[4] = {row0, row0 + 1, row1, row1 + 1};
       for (int i = 0; i < 4; ++i) {
         if (!(live & (1u << i))) continue;
-        if (key.depth16()) fb.depth16[idx[i]] = uint16_t(zw[i]);
-        else fb.depth32[idx[i]] = zw[i];
+        fb.depth16[idx[i]] = uint16_t(zw[i]);
       }
     }
   }
@@ -252,13 +271,7 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
     const U4 m = hn::Set(lanes::DU(), writeMask);
     px = hn::Or(hn::And(px, m), hn::AndNot(m, old));
   }
-  alignas(16) uint32_t out[4];
-  hn::Store(px, lanes::DU(), out);
-  // Only live lanes are stored: a dead lane may lie outside the buffer or in another tile.
-  if (live & 1) color[row0] = out[0];
-  if (live & 2) color[row0 + 1] = out[1];
-  if (live & 4) color[row1] = out[2];
-  if (live & 8) color[row1 + 1] = out[3];
+  storeQuadLive(color, row0, row1, px, live);
   st.written += kLaneCount[live];
 }
 

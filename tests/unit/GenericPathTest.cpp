@@ -1,7 +1,8 @@
 // tests/unit/GenericPathTest.cpp — proves the generic (unspecialised) raster path and the
 // specialised ones give bit-identical pixels (DESIGN.md "State, keys, uniforms"): one scene —
 // smooth and flat, perspective and orthographic, depth off/LESS/LEQUAL/GREATER/EQUAL/... with
-// and without depth writes, colour masks, scissor, every primitive mode — is rendered in a
+// and without depth writes, colour masks, scissor, every primitive mode, textured with every
+// filter class, env modes, projective coordinates and two units — is rendered in a
 // context created with GL_COMPAT_GENERIC=1 and in one created without it, and the colour and
 // depth buffers are compared byte for byte. Also: genericPathDraws is > 0 with the switch and
 // 0 without it for a key that is specialised (smooth, LESS, all colour bits), and it counts
@@ -48,10 +49,14 @@ std::unique_ptr<Context> makeContext(const char* generic) {
   return std::make_unique<Context>(W, H);
 }
 
-void randomTriangles(Rng& rng, int n, bool perspective, GLenum mode = GL_TRIANGLES) {
+void randomTriangles(Rng& rng, int n, bool perspective, GLenum mode = GL_TRIANGLES, int texUnits = 0) {
   glBegin(mode);
   for (int i = 0; i < 3 * n; ++i) {
     glColor4d(rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform());
+    for (int u = 0; u < texUnits; ++u) {
+      const double q = rng.uniform(0.5, 2.0);
+      glMultiTexCoord4d(GL_TEXTURE0 + u, rng.uniform(-2, 3) * q, rng.uniform(-2, 3) * q, rng.uniform() * q, q);
+    }
     if (perspective)
       glVertex3d(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-9, -1.5));
     else
@@ -75,8 +80,59 @@ void perspective() {
   glLoadIdentity();
 }
 
+// A random RGBA texture of 32x32 with its whole mip chain, bound to 2D on the active unit.
+void randomTexture(Rng& rng, GLenum minFilter, GLenum magFilter, GLenum wrap) {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  for (int l = 0, s = 32; s >= 1; ++l, s /= 2) {
+    std::vector<uint8_t> img(size_t(s) * size_t(s) * 4);
+    for (uint8_t& b : img) b = uint8_t(rng.below(256));
+    glTexImage2D(GL_TEXTURE_2D, l, GL_RGBA, s, s, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  }
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(minFilter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(magFilter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(wrap));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(wrap));
+}
+
+// Texturing over the keys that have a specialisation with unit 0 (depth off/LESS/LEQUAL, smooth
+// and flat, both projections) and some that do not (two units, GREATER): every filter, the env
+// fast path (REPLACE, MODULATE) and the general one (DECAL, BLEND, ADD).
+void texturedScene(Rng& rng) {
+  const GLenum filters[][2] = {{GL_NEAREST, GL_NEAREST}, {GL_LINEAR, GL_LINEAR}, {GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR},
+                               {GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR}, {GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST}};
+  const GLenum envs[] = {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD};
+  const GLenum depthFuncs[] = {GL_LESS, GL_LEQUAL, GL_GREATER};
+  glEnable(GL_TEXTURE_2D);
+  int i = 0;
+  for (int proj = 0; proj < 2; ++proj) {
+    proj ? perspective() : ortho();
+    for (const auto& f : filters) {
+      randomTexture(rng, f[0], f[1], i % 2 ? GL_CLAMP_TO_EDGE : GL_REPEAT);
+      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(envs[i % 5]));
+      glShadeModel(i % 3 == 2 ? GL_FLAT : GL_SMOOTH);
+      if (i % 4 == 3) glDisable(GL_DEPTH_TEST);
+      else glEnable(GL_DEPTH_TEST), glDepthFunc(depthFuncs[i % 3]);
+      randomTriangles(rng, 5, proj, GL_TRIANGLES, 1);
+      ++i;
+    }
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glActiveTexture(GL_TEXTURE1);
+  randomTexture(rng, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
+  glEnable(GL_TEXTURE_2D);
+  randomTriangles(rng, 5, true, GL_TRIANGLES, 2);
+  glDisable(GL_TEXTURE_2D);
+  glActiveTexture(GL_TEXTURE0);
+  glDisable(GL_TEXTURE_2D);
+  glShadeModel(GL_SMOOTH);
+}
+
 // The scene: each block changes one or two keys and draws random triangles over the others.
-void scene() {
+void scene(bool textured) {
   Rng rng(99);
   glClearColor(0.1f, 0.2f, 0.3f, 0.4f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -116,6 +172,7 @@ void scene() {
         randomTriangles(rng, 4, proj, mode);
     }
   }
+  if (textured) texturedScene(rng);
   // A ground plane seen in perspective (large triangles, clipped by the near plane).
   perspective();
   glShadeModel(GL_SMOOTH);
@@ -139,7 +196,7 @@ struct Frame {
   GLCompatStats stats{};
 };
 
-Frame render(const char* generic, GLCompatProfile profile) {
+Frame render(const char* generic, GLCompatProfile profile, bool textured = true) {
   auto ctx = makeContext(generic);
   EXPECT_TRUE(ctx->ok());
   Frame f;
@@ -147,7 +204,7 @@ Frame render(const char* generic, GLCompatProfile profile) {
   gl_compatSetProfile(profile);
   EXPECT_EQ(gl_compatGetProfile(), profile);
   gl_compatResetStats();
-  scene();
+  scene(textured);
   f.stats = gltest::stats();
   f.user.assign(ctx->pixels(), ctx->pixels() + size_t(W) * H * 4);
   f.colour = ctx->read();
@@ -185,6 +242,10 @@ TEST_P(GenericPathProfiles, BitIdenticalToSpecialisedPaths) {
   EXPECT_EQ(special.stats.depthTests, generic.stats.depthTests);
   EXPECT_EQ(special.stats.perspectiveQuads, generic.stats.perspectiveQuads);
   EXPECT_EQ(special.stats.trianglesRasterized, generic.stats.trianglesRasterized);
+  EXPECT_GT(special.stats.texCoordQuads, 1000u);
+  EXPECT_EQ(special.stats.texCoordQuads, generic.stats.texCoordQuads);
+  EXPECT_EQ(special.stats.lodQuads, generic.stats.lodQuads);
+  EXPECT_EQ(special.stats.mipQuads, generic.stats.mipQuads);
   // Forced: everything went through the generic path; not forced: the scene's specialised
   // keys (depth off/LESS/LEQUAL, full colour mask) did not.
   EXPECT_GT(generic.stats.genericPathDraws, 0u);
@@ -201,8 +262,8 @@ INSTANTIATE_TEST_SUITE_P(Profiles, GenericPathProfiles,
 TEST(GenericPath, ProfilesDrawTheSameSceneAlike) {
   // Not bit-identical by design, but the two numerics profiles must agree to a unorm step on
   // untextured colour (SPEC_NOTES "Suggested tolerance policy": ±1 for flat or untextured).
-  const Frame exact = render(nullptr, GL_COMPAT_PROFILE_EXACT);
-  const Frame llvm = render(nullptr, GL_COMPAT_PROFILE_LLVMPIPE);
+  const Frame exact = render(nullptr, GL_COMPAT_PROFILE_EXACT, false);
+  const Frame llvm = render(nullptr, GL_COMPAT_PROFILE_LLVMPIPE, false);
   ASSERT_EQ(exact.colour.size(), llvm.colour.size());
   int far = 0;
   for (size_t i = 0; i < exact.colour.size(); ++i)
