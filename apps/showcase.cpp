@@ -1,6 +1,8 @@
 // apps/showcase.cpp — the main job: renders the built-in showcase scene headless through the
-// OSMesa API and writes it to a PNG (path printed on stdout). This scene: smooth and
-// flat shaded, depth-tested, interpenetrating, clipped primitives of every polygon mode.
+// OSMesa API and writes it to a PNG (path printed on stdout). The scene: smooth and flat
+// shaded, depth-tested, interpenetrating, clipped primitives of every polygon mode; a
+// trilinear-filtered checkerboard ground plane to the horizon (gluBuild2DMipmaps), and a cube
+// whose texture is modulated by its vertex colours.
 #include <GL/gl.h>
 #include <GL/glu.h>
 #include <GL/osmesa.h>
@@ -13,6 +15,39 @@
 
 namespace {
 
+// A w x w checkerboard with a thin grid, as RGB bytes.
+std::vector<unsigned char> checker(int w, int squares) {
+  std::vector<unsigned char> img(size_t(w) * w * 3);
+  for (int y = 0; y < w; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int cs = w / squares;
+      const bool dark = ((x / cs) ^ (y / cs)) & 1;
+      const bool line = x % cs == 0 || y % cs == 0;
+      unsigned char* p = &img[(size_t(y) * w + x) * 3];
+      p[0] = line ? 30 : dark ? 60 : 220;
+      p[1] = line ? 30 : dark ? 90 : 210;
+      p[2] = line ? 40 : dark ? 140 : 190;
+    }
+  return img;
+}
+
+GLuint makeTexture(int w, int squares, bool mipmapped) {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  const std::vector<unsigned char> img = checker(w, squares);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  if (mipmapped) {
+    gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, w, w, GL_RGB, GL_UNSIGNED_BYTE, img.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  } else {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, w, w, 0, GL_RGB, GL_UNSIGNED_BYTE, img.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  }
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  return t;
+}
+
 void cube() {
   // Six faces as GL_QUADS, each with its own corner colours.
   static const float v[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
@@ -23,6 +58,7 @@ void cube() {
     for (int k = 0; k < 4; ++k) {
       const float* p = v[f[i][k]];
       glColor3f(0.5f + 0.5f * p[0], 0.5f + 0.5f * p[1], 0.5f + 0.5f * p[2]);
+      glTexCoord2f(k == 1 || k == 2 ? 1.0f : 0.0f, k >= 2 ? 1.0f : 0.0f);
       glVertex3fv(p);
     }
   glEnd();
@@ -39,23 +75,35 @@ void scene(int w, int h) {
   glLoadIdentity();
   gluLookAt(4.0, 3.5, 7.0, 0, 0, 0, 0, 1, 0);
 
-  // A ground plane that runs through the near plane: clipped.
+  // A checkerboard ground plane that runs through the near plane (clipped) and out to the
+  // horizon: trilinear mipmapping keeps the far squares from aliasing.
+  const GLuint ground = makeTexture(256, 8, true), crate = makeTexture(64, 4, false);
+  glEnable(GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_2D, ground);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   glBegin(GL_QUADS);
-  glColor3f(0.15f, 0.35f, 0.20f);
+  glColor3f(0.75f, 0.9f, 0.8f);
+  glTexCoord2f(0, 0);
   glVertex3f(-30, -1.5f, -30);
-  glColor3f(0.25f, 0.25f, 0.45f);
+  glColor3f(0.8f, 0.8f, 1.0f);
+  glTexCoord2f(0, 12);
   glVertex3f(-30, -1.5f, 30);
-  glColor3f(0.45f, 0.30f, 0.20f);
+  glColor3f(1.0f, 0.85f, 0.75f);
+  glTexCoord2f(12, 12);
   glVertex3f(30, -1.5f, 30);
-  glColor3f(0.20f, 0.40f, 0.40f);
+  glColor3f(0.8f, 0.95f, 0.95f);
+  glTexCoord2f(12, 0);
   glVertex3f(30, -1.5f, -30);
   glEnd();
 
-  // Two interpenetrating cubes: the depth test draws their intersection.
+  // Two interpenetrating cubes: the depth test draws their intersection. The first is
+  // textured, its texture modulated by the corner colours.
+  glBindTexture(GL_TEXTURE_2D, crate);
   glPushMatrix();
   glRotatef(25, 0, 1, 0);
   cube();
   glPopMatrix();
+  glDisable(GL_TEXTURE_2D);
   glPushMatrix();
   glTranslatef(1.1f, 0.3f, 0.4f);
   glRotatef(40, 1, 1, 0);
