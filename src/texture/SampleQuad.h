@@ -44,52 +44,77 @@ inline void finish(const Acc<A> (&acc)[4][4], float (&out)[4][4]) {
     for (int l = 0; l < 4; ++l) out[ch][l] = float(acc[ch][l]) / 255.0f;
 }
 
-template <int D, Filter MinF, Filter MagF, WrapClass WC, Arith A>
-void sampleQuad(const SamplerView& v, const float (&c)[3][4], float (&out)[4][4], SampleCounters& k) {
+// What one quad reads, decided once per quad from λ: the filter inside the level(s), level d1,
+// and when d2 != d1 the weight of d2.
+struct QuadPlan {
+  bool linear;
+  int d1, d2;
+  float frac;
+};
+
+template <int D, Filter MinF, Filter MagF, Arith A>
+inline QuadPlan planQuad(const SamplerView& v, const float (&c)[3][4], SampleCounters& k) {
   constexpr bool kLlvm = A != Arith::Exact;
   constexpr bool kMip = isMipmap(MinF);
   constexpr bool kMinLinear = innerLinear(MinF);
   constexpr bool kMagLinear = MagF == Filter::Linear;
-  Acc<A> acc[4][4];
   // A non-mipmapped texture whose filters agree needs no λ (issue 3 "skip what a scene doesn't
   // need"): one filter on the base level.
   if constexpr (!kMip && kMinLinear == kMagLinear) {
-    sampleLevel<D, kMagLinear, WC, A>(v, v.baseLevel, c, acc);
-    finish<A>(acc, out);
-    return;
+    return QuadPlan{kMagLinear, v.baseLevel, v.baseLevel, 0.0f};
   } else {
     ++k.lodQuads;
     const float lambda = quadLambda<D, kLlvm>(v, c);
-    constexpr float kSwitch = switchPoint(kLlvm, MinF, MagF);
-    if (lambda <= kSwitch) {
-      sampleLevel<D, kMagLinear, WC, A>(v, v.baseLevel, c, acc);  // magnification: base level
-      finish<A>(acc, out);
-      return;
-    }
+    if (lambda <= switchPoint(kLlvm, MinF, MagF)) return QuadPlan{kMagLinear, v.baseLevel, v.baseLevel, 0.0f};
     if constexpr (!kMip) {
-      sampleLevel<D, kMinLinear, WC, A>(v, v.baseLevel, c, acc);
+      return QuadPlan{kMinLinear, v.baseLevel, v.baseLevel, 0.0f};
     } else if constexpr (!mipLinear(MinF)) {
       const int d = nearestMipLevel(kLlvm, lambda, v.baseLevel, v.maxLevel);
       if (d != v.baseLevel) ++k.mipQuads;
-      sampleLevel<D, kMinLinear, WC, A>(v, d, c, acc);
+      return QuadPlan{kMinLinear, d, d, 0.0f};
     } else {
       const MipPair p = linearMipLevels(lambda, v.baseLevel, v.maxLevel);
       if (p.d2 != v.baseLevel) ++k.mipQuads;  // d2 > d1 ≥ base, or d1 = d2 = q
-      sampleLevel<D, kMinLinear, WC, A>(v, p.d1, c, acc);
-      if (p.d2 != p.d1) {
-        Acc<A> b[4][4];
-        sampleLevel<D, kMinLinear, WC, A>(v, p.d2, c, b);
-        if constexpr (A == Arith::LlvmAos) {
-          const int w = aosMipWeight(p.frac);
-          for (int ch = 0; ch < 4; ++ch)
-            for (int l = 0; l < 4; ++l) acc[ch][l] = lerp8(acc[ch][l], b[ch][l], w);
-        } else {
-          for (int ch = 0; ch < 4; ++ch)
-            for (int l = 0; l < 4; ++l) acc[ch][l] = lerpF(acc[ch][l], b[ch][l], p.frac);
-        }
+      return QuadPlan{kMinLinear, p.d1, p.d2, p.frac};
+    }
+  }
+}
+
+template <int D, bool Linear, WrapClass WC, Arith A>
+inline void runPlan(const SamplerView& v, const QuadPlan& p, const float (&c)[3][4], float (&out)[4][4]) {
+  if constexpr (A == Arith::LlvmAos && D == 2 && WC != WrapClass::Generic) {
+    // llvmpipe's 8-bit path on packed texels, both levels and their blend in 16-bit lanes.
+    simd::I4 r = simd::packed8x2D<Linear, WC>(v.level[p.d1], c);
+    if (p.d2 != p.d1) r = simd::lerpPacked(r, simd::packed8x2D<Linear, WC>(v.level[p.d2], c), aosMipWeight(p.frac));
+    simd::unpackToFloat(r, out);
+  } else {
+    Acc<A> acc[4][4];
+    sampleLevel<D, Linear, WC, A>(v, p.d1, c, acc);
+    if (p.d2 != p.d1) {
+      Acc<A> b[4][4];
+      sampleLevel<D, Linear, WC, A>(v, p.d2, c, b);
+      if constexpr (A == Arith::LlvmAos) {
+        const int w = aosMipWeight(p.frac);
+        for (int ch = 0; ch < 4; ++ch)
+          for (int l = 0; l < 4; ++l) acc[ch][l] = lerp8(acc[ch][l], b[ch][l], w);
+      } else {
+        for (int ch = 0; ch < 4; ++ch)
+          for (int l = 0; l < 4; ++l) acc[ch][l] = lerpF(acc[ch][l], b[ch][l], p.frac);
       }
     }
     finish<A>(acc, out);
+  }
+}
+
+template <int D, Filter MinF, Filter MagF, WrapClass WC, Arith A>
+void sampleQuad(const SamplerView& v, const float (&c)[3][4], float (&out)[4][4], SampleCounters& k) {
+  const QuadPlan p = planQuad<D, MinF, MagF, A>(v, c, k);
+  constexpr bool kMinLinear = innerLinear(MinF), kMagLinear = MagF == Filter::Linear;
+  if constexpr (kMinLinear == kMagLinear) {
+    runPlan<D, kMagLinear, WC, A>(v, p, c, out);
+  } else {
+    if (p.linear) runPlan<D, true, WC, A>(v, p, c, out);
+    else runPlan<D, false, WC, A>(v, p, c, out);
   }
 }
 

@@ -103,12 +103,19 @@ inline Taps8 linear8x4(F4 s, int n) {
   return t;
 }
 
-// The four RGBA8 texels at texel indices idx (lane by lane), as packed 32-bit values.
+// The four RGBA8 texels at texel indices idx (lane by lane), as packed 32-bit values. Built in
+// registers (four 32-bit loads, two interleaves): assembling them in memory and reloading as a
+// vector would stall on store forwarding, which cost more than the filter itself.
 inline I4 gather4(const uint8_t* base, I4 idx) {
-  alignas(16) int32_t ix[4], v[4];
+  using DI1 = hn::FixedTag<int32_t, 1>;
+  using DI64 = hn::FixedTag<int64_t, 2>;
+  alignas(16) int32_t ix[4];
   hn::Store(idx, DI(), ix);
-  for (int k = 0; k < 4; ++k) std::memcpy(&v[k], base + size_t(uint32_t(ix[k])) * 4, 4);
-  return hn::Load(DI(), v);
+  auto load = [&](int k) {
+    return I4{hn::LoadU(DI1(), reinterpret_cast<const int32_t*>(base + size_t(uint32_t(ix[k])) * 4)).raw};
+  };
+  const I4 lo = hn::InterleaveLower(load(0), load(1)), hi = hn::InterleaveLower(load(2), load(3));
+  return hn::BitCast(DI(), hn::InterleaveLower(hn::BitCast(DI64(), lo), hn::BitCast(DI64(), hi)));
 }
 
 template <int C>
@@ -179,6 +186,77 @@ inline void level8x2D(const LevelView& L, const float (&crd)[3][4], int (&out)[4
     ch(std::integral_constant<int, 2>());
     ch(std::integral_constant<int, 3>());
   }
+}
+
+// ---- 8-bit path on packed texels: the four pixels' RGBA8 in one register, lerps in 16-bit lanes
+// (two pixels per register) with wrap-around arithmetic, which equals lerp8 exactly (SampleWrap.h:
+// the low byte of a + (((b − a)·w + 128) >> 8) computed mod 2^16 is the true result).
+using DU8 = hn::FixedTag<uint8_t, 16>;
+using DU8H = hn::FixedTag<uint8_t, 8>;
+using DU16 = hn::FixedTag<uint16_t, 8>;
+using DI16 = hn::FixedTag<int16_t, 8>;
+using DU32 = hn::FixedTag<uint32_t, 4>;
+using V16 = hn::Vec<DU16>;
+
+struct Pair16 {
+  V16 lo, hi;  // pixels 0, 1 and 2, 3; four channels each
+};
+
+inline Pair16 widen(I4 packed) {
+  const auto b = hn::BitCast(DU8(), packed);
+  return Pair16{hn::ZipLower(DU16(), b, hn::Zero(DU8())), hn::ZipUpper(DU16(), b, hn::Zero(DU8()))};
+}
+
+// Per-pixel weights 0..255 broadcast to the pixel's four channels.
+inline Pair16 weights16(I4 w) {
+  const auto w2 = hn::BitCast(DU32(), hn::Or(w, hn::ShiftLeft<16>(w)));
+  return Pair16{hn::BitCast(DU16(), hn::InterleaveLower(w2, w2)), hn::BitCast(DU16(), hn::InterleaveUpper(DU32(), w2, w2))};
+}
+
+inline V16 lerp16(V16 a, V16 b, V16 w) {
+  const V16 m = hn::ShiftRight<8>(hn::Add(hn::Mul(hn::Sub(b, a), w), hn::Set(DU16(), uint16_t(128))));
+  return hn::And(hn::Add(a, m), hn::Set(DU16(), uint16_t(255)));
+}
+
+inline Pair16 lerpPair(const Pair16& a, const Pair16& b, const Pair16& w) {
+  return Pair16{lerp16(a.lo, b.lo, w.lo), lerp16(a.hi, b.hi, w.hi)};
+}
+
+inline I4 narrow(const Pair16& p) {
+  const auto l = hn::DemoteTo(DU8H(), hn::BitCast(DI16(), p.lo));
+  const auto h = hn::DemoteTo(DU8H(), hn::BitCast(DI16(), p.hi));
+  return hn::BitCast(DI(), hn::Combine(DU8(), h, l));
+}
+
+// One level, NEAREST or LINEAR, as packed RGBA8 per lane (level8x2D's values).
+template <bool Linear, WrapClass WC>
+inline I4 packed8x2D(const LevelView& L, const float (&crd)[3][4]) {
+  const F4 s = hn::LoadU(DF(), crd[0]), t = hn::LoadU(DF(), crd[1]);
+  if constexpr (!Linear) {
+    return gather4(L.texels, hn::Add(rowIndex(nearest4<WC>(t, L.h), L.w), nearest4<WC>(s, L.w)));
+  } else {
+    const Taps8 x = linear8x4<WC>(s, L.w), y = linear8x4<WC>(t, L.h);
+    const I4 r0 = rowIndex(y.i0, L.w), r1 = rowIndex(y.i1, L.w);
+    const Pair16 t00 = widen(gather4(L.texels, hn::Add(r0, x.i0))), t10 = widen(gather4(L.texels, hn::Add(r0, x.i1)));
+    const Pair16 t01 = widen(gather4(L.texels, hn::Add(r1, x.i0))), t11 = widen(gather4(L.texels, hn::Add(r1, x.i1)));
+    const Pair16 wx = weights16(x.w), wy = weights16(y.w);
+    return narrow(lerpPair(lerpPair(t00, t10, wx), lerpPair(t01, t11, wx), wy));
+  }
+}
+
+// The mip blend of two packed levels with one weight for the quad (lerp8 on each channel).
+inline I4 lerpPacked(I4 a, I4 b, int w) {
+  const V16 ws = hn::Set(DU16(), uint16_t(w));
+  return narrow(lerpPair(widen(a), widen(b), Pair16{ws, ws}));
+}
+
+// Packed RGBA8 → out[c][lane] = byte / 255.
+inline void unpackToFloat(I4 p, float (&out)[4][4]) {
+  const F4 k = fsplat(255.0f);
+  hn::StoreU(hn::Div(hn::ConvertTo(DF(), channel<0>(p)), k), DF(), out[0]);
+  hn::StoreU(hn::Div(hn::ConvertTo(DF(), channel<1>(p)), k), DF(), out[1]);
+  hn::StoreU(hn::Div(hn::ConvertTo(DF(), channel<2>(p)), k), DF(), out[2]);
+  hn::StoreU(hn::Div(hn::ConvertTo(DF(), channel<3>(p)), k), DF(), out[3]);
 }
 
 }  // namespace gl_compat::sample::simd
