@@ -24,13 +24,13 @@ template <Arith A>
 using Acc = std::conditional_t<A == Arith::LlvmAos, int, float>;
 
 // One level at the quad's lanes, in the 0..255 domain: the SIMD code for 2D REPEAT /
-// CLAMP_TO_EDGE (SampleSimd.h), the scalar code otherwise; both compute the same bits.
+// CLAMP_TO_EDGE (SampleSimd.h), the scalar code otherwise; both compute the same bits. (The
+// 8-bit arithmetic's SIMD code works on packed texels, in runPlan.)
 template <int D, bool Linear, WrapClass WC, Arith A>
 inline void sampleLevel(const SamplerView& v, int level, const float (&c)[3][4], Acc<A> (&o)[4][4]) {
   constexpr bool kSimd = D == 2 && WC != WrapClass::Generic;
   if constexpr (A == Arith::LlvmAos) {
-    if constexpr (kSimd) simd::level8x2D<Linear, WC>(v.level[level], c, o);
-    else level8<D, Linear, WC>(v, v.level[level], c, o);
+    level8<D, Linear, WC>(v, v.level[level], c, o);
   } else {
     if constexpr (kSimd) simd::levelFloat2D<Linear, WC>(v.level[level], c, o);
     else levelFloat<D, Linear, WC>(v, v.level[level], c, o);

@@ -124,9 +124,6 @@ inline I4 channel(I4 t) {
 }
 
 inline F4 lerp4(F4 a, F4 b, F4 w) { return hn::Add(a, hn::Mul(w, hn::Sub(b, a))); }
-inline I4 lerp8x4(I4 a, I4 b, I4 w) {
-  return hn::Add(a, hn::ShiftRight<8>(hn::Add(hn::Mul(hn::Sub(b, a), w), isplat(128))));
-}
 
 inline I4 rowIndex(I4 y, int w) { return hn::Mul(y, isplat(w)); }
 
@@ -151,35 +148,6 @@ inline void levelFloat2D(const LevelView& L, const float (&crd)[3][4], float (&o
       const F4 a = lerp4(hn::ConvertTo(DF(), channel<C>(t00)), hn::ConvertTo(DF(), channel<C>(t10)), x.a);
       const F4 b = lerp4(hn::ConvertTo(DF(), channel<C>(t01)), hn::ConvertTo(DF(), channel<C>(t11)), x.a);
       hn::StoreU(lerp4(a, b, y.a), DF(), out[C]);
-    };
-    ch(std::integral_constant<int, 0>());
-    ch(std::integral_constant<int, 1>());
-    ch(std::integral_constant<int, 2>());
-    ch(std::integral_constant<int, 3>());
-  }
-}
-
-// 8-bit path, 2D (SampleFilter.h level8's arithmetic).
-template <bool Linear, WrapClass WC>
-inline void level8x2D(const LevelView& L, const float (&crd)[3][4], int (&out)[4][4]) {
-  const F4 s = hn::LoadU(DF(), crd[0]), t = hn::LoadU(DF(), crd[1]);
-  if constexpr (!Linear) {
-    const I4 idx = hn::Add(rowIndex(nearest4<WC>(t, L.h), L.w), nearest4<WC>(s, L.w));
-    const I4 tx = gather4(L.texels, idx);
-    hn::StoreU(channel<0>(tx), DI(), out[0]);
-    hn::StoreU(channel<1>(tx), DI(), out[1]);
-    hn::StoreU(channel<2>(tx), DI(), out[2]);
-    hn::StoreU(channel<3>(tx), DI(), out[3]);
-  } else {
-    const Taps8 x = linear8x4<WC>(s, L.w), y = linear8x4<WC>(t, L.h);
-    const I4 r0 = rowIndex(y.i0, L.w), r1 = rowIndex(y.i1, L.w);
-    const I4 t00 = gather4(L.texels, hn::Add(r0, x.i0)), t10 = gather4(L.texels, hn::Add(r0, x.i1));
-    const I4 t01 = gather4(L.texels, hn::Add(r1, x.i0)), t11 = gather4(L.texels, hn::Add(r1, x.i1));
-    auto ch = [&](auto cTag) {
-      constexpr int C = decltype(cTag)::value;
-      const I4 a = lerp8x4(channel<C>(t00), channel<C>(t10), x.w);
-      const I4 b = lerp8x4(channel<C>(t01), channel<C>(t11), x.w);
-      hn::StoreU(lerp8x4(a, b, y.w), DI(), out[C]);
     };
     ch(std::integral_constant<int, 0>());
     ch(std::integral_constant<int, 1>());
