@@ -251,3 +251,18 @@ CONF_CASE(tex_sampling_mipmap_generate, "mipmap", 128, 128) {
   texs::filters(GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST);
   band(0, 96, 128, 32, 3.1f, 64);
 }
+
+// Exact ties: λ = 0.5, 1.5, 2.5, 3.5 from the bias at one texel per pixel (ρ = 1 exactly:
+// a 64-wide band over s 0..2 of a 64² texture... the derivative is 1/64 in every quad).
+// NEAREST_MIPMAP_NEAREST: the reference rounds half to even (levels 0, 2, 2, 4; SPEC_NOTES 0),
+// the spec takes 0, 1, 2, 3.
+CONF_CASE(tex_sampling_lod_nearest_ties, "lod mipmap", 128, 128) {
+  setup(128, 128);
+  solidChain();
+  texs::filters(GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST);
+  const float bias[4] = {0.5f, 1.5f, 2.5f, 3.5f};
+  for (int b = 0; b < 4; ++b) {
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, bias[b]);
+    texs::quadST(0, 32.0f * b, 128, 32.0f * b + 32, 0.25f, 2.25f, 0.25f, 0.75f);
+  }
+}

@@ -278,3 +278,51 @@ CONF_CASE(tex_sampling_wrap_large_coords, "tex-wrap", 128, 128) {
   texs::filters(GL_NEAREST, GL_NEAREST);
   texs::quadST(0, 64, 128, 128, -1003.11f, -1001.73f, 1000.21f, 1000.93f);
 }
+
+// ---- reduced-precision formats on the filters ----
+
+// RGBA4, RGB5_A1, R3_G3_B2 and LUMINANCE4_ALPHA4 textures filtered bilinearly and trilinearly:
+// the reference's 8-bit filter takes them too (their channels fit in unorm8), on the stored,
+// bit-replicated values.
+CONF_CASE(tex_sampling_reduced_formats, "tex-format tex-filter", 128, 128) {
+  setup(128, 128, GL_REPLACE);
+  const GLenum fmt[4] = {GL_RGBA4, GL_RGB5_A1, GL_R3_G3_B2, GL_LUMINANCE4_ALPHA4};
+  for (int q = 0; q < 4; ++q) {
+    newTexture();
+    texs::uploadChain(fmt[q], 16, 16);
+    texs::filters(q < 2 ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+    const float x0 = float((q & 1) * 64), y0 = float((q >> 1) * 64);
+    texs::quadST(x0, y0, x0 + 64, y0 + 32, -0.37f, 1.31f, 0.11f, 0.93f);         // magnified
+    texs::quadST(x0, y0 + 32, x0 + 64, y0 + 64, 0.03f, 9.87f, 0.05f, 2.51f);     // minified
+  }
+}
+
+// GL_CLAMP on a 1D texture: LINEAR's border blend at both ends, NEAREST's clamp.
+CONF_CASE(tex_sampling_border_1d, "border tex-wrap", 128, 64) {
+  conf::pixelOrtho(128, 64);
+  glEnable(GL_TEXTURE_1D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  std::vector<unsigned char> px = texs::pattern(8, 1, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP);
+  const float c[4] = {0.1f, 0.9f, 0.2f, 0.7f};
+  glTexParameterfv(GL_TEXTURE_1D, GL_TEXTURE_BORDER_COLOR, c);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  texs::quadST(0, 0, 128, 32, -0.33f, 1.29f, 0, 0);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  texs::quadST(0, 32, 128, 64, -0.33f, 1.29f, 0, 0);
+}
+
+// A non-power-of-two mipmapped ground plane (40x24: 40x24, 20x12, 10x6, 5x3, 2x1, 1x1) with
+// CLAMP_TO_EDGE on t and REPEAT on s.
+CONF_CASE(tex_sampling_npot_ground, "npot mipmap", 128, 128) {
+  glEnable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  texs::uploadChain(GL_RGB, 40, 24);
+  texs::filters(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+  texs::wraps(GL_REPEAT, GL_CLAMP_TO_EDGE);
+  texs::groundPlane(128, 128, 4.0f);
+}
