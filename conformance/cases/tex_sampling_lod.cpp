@@ -266,3 +266,25 @@ CONF_CASE(tex_sampling_lod_nearest_ties, "lod mipmap", 128, 128) {
     texs::quadST(0, 32.0f * b, 128, 32.0f * b + 32, 0.25f, 2.25f, 0.25f, 0.75f);
   }
 }
+
+// Ties from geometry: ddx = (f, f) texels, ddy = (0, ½) gives ρ² = 2f² = 2, 8, 32 exactly
+// (λ = 0.5, 1.5, 2.5), with default LOD parameters — where the reference rounds ties up — and
+// with MIN_LOD 0.25, where it rounds them to even (probed; SampleLod.h nearestMipLevel).
+CONF_CASE(tex_sampling_lod_geometry_ties, "lod mipmap", 96, 64) {
+  setup(96, 64);
+  solidChain();
+  texs::filters(GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST);
+  const float f[3] = {1, 2, 4};
+  for (int half = 0; half < 2; ++half) {
+    if (half == 1) glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 0.25f);
+    for (int b = 0; b < 3; ++b) {
+      const float x0 = 32.0f * b, y0 = 32.0f * half, s = f[b] * 32 / 64;  // 32 px wide bands
+      glBegin(GL_QUADS);
+      glTexCoord2f(0, 0); glVertex2f(x0, y0);
+      glTexCoord2f(s, s); glVertex2f(x0 + 32, y0);
+      glTexCoord2f(s, s + 0.25f); glVertex2f(x0 + 32, y0 + 32);
+      glTexCoord2f(0, 0.25f); glVertex2f(x0, y0 + 32);
+      glEnd();
+    }
+  }
+}

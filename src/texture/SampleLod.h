@@ -104,11 +104,16 @@ constexpr float switchPoint(bool llvm, Filter minF, Filter magF) {
 
 // *_MIPMAP_NEAREST: the level read (absolute level number).
 // exact: base if λ ≤ ½, else base + ceil(λ + ½) − 1 (λ = 1.5 → base + 1), clamped to q.
-// llvmpipe: base + roundeven(λ) (lp_build_iround; λ = 1.5 → base + 2), clamped to [base, q].
-inline int nearestMipLevel(bool llvm, float lambda, int base, int q) {
+// llvmpipe: base + roundeven(λ) (lp_build_iround; λ = 1.5 → base + 2), clamped to [base, q] —
+// or, with `tiesUp` (no bias and no LOD clamp in effect, SamplerView::nearestTiesUp), base +
+// floor(λ + ½): probed on Mesa 22.3.6, ρ² = 2, 8, 32 from geometry (λ = 0.5, 1.5, 2.5) read levels
+// 1, 2, 3 with default parameters but 0, 2, 2 once MIN_LOD is 0.25 (its integer-log2 shortcut
+// rounds ties up; both agree off the ties, since fast_log2 is exact where λ + ½ is an integer).
+inline int nearestMipLevel(bool llvm, float lambda, int base, int q, bool tiesUp = false) {
   int d;
   if (llvm) {
-    d = base + int(std::nearbyint(lambda < 0.0f ? 0.0f : lambda));
+    const float l = lambda < 0.0f ? 0.0f : lambda;
+    d = base + int(tiesUp ? std::floor(l + 0.5f) : std::nearbyint(l));
   } else {
     d = lambda <= 0.5f ? base : base + int(std::ceil(lambda + 0.5f)) - 1;
   }

@@ -69,7 +69,7 @@ inline QuadPlan planQuad(const SamplerView& v, const float (&c)[3][4], SampleCou
     if constexpr (!kMip) {
       return QuadPlan{kMinLinear, v.baseLevel, v.baseLevel, 0.0f};
     } else if constexpr (!mipLinear(MinF)) {
-      const int d = nearestMipLevel(kLlvm, lambda, v.baseLevel, v.maxLevel);
+      const int d = nearestMipLevel(kLlvm, lambda, v.baseLevel, v.maxLevel, v.nearestTiesUp);
       if (d != v.baseLevel) ++k.mipQuads;
       return QuadPlan{kMinLinear, d, d, 0.0f};
     } else {
@@ -138,7 +138,7 @@ void sampleQuadDepth(const SamplerView& v, const float (&c)[3][4], float (&out)[
       linear = minLinear;
       if (mip) {
         if (!mipLinear(v.minFilter)) {
-          level = nearestMipLevel(Llvm, lambda, v.baseLevel, v.maxLevel);
+          level = nearestMipLevel(Llvm, lambda, v.baseLevel, v.maxLevel, v.nearestTiesUp);
         } else {
           const MipPair p = linearMipLevels(lambda, v.baseLevel, v.maxLevel);
           level = p.d1;

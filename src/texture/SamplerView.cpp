@@ -179,6 +179,11 @@ bool buildSamplerView(const TextureObject& tex, float unitLodBias, bool llvmpipe
   v.bias = bias;
   v.minLod = minLod;
   v.maxLod = maxLod;
+  // llvmpipe applies no bias, MIN_LOD or MAX_LOD when they cannot matter (bias 0, min_lod 0 after
+  // st's raise, max_lod at least PIPE_MAX_TEXTURE_LEVELS = 16) and then picks a nearest mip level
+  // by an integer log2 that rounds ties up (probed, SampleLod.h). The MAX_LOD threshold is read
+  // from Mesa, not probed.
+  v.nearestTiesUp = llvmpipe && bias == 0.0f && minLod == 0.0f && maxLod >= 16.0f;
 
   v.sample = zeroView ? &sample::sampleQuadZero : sample::selectSampleFn(v);
   *out = v;

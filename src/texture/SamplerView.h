@@ -66,6 +66,9 @@ struct SamplerView {
   // ±MAX_TEXTURE_LOD_BIAS) (SPEC_NOTES 3.1; the llvmpipe profile quantises it as st/mesa).
   float bias = 0, minLod = -1000, maxLod = 1000;
   bool llvmpipe = false;          // the reference's approximations (SPEC_NOTES 0, 7)
+  // llvmpipe profile, *_MIPMAP_NEAREST: ties of λ round up (no bias, MIN_LOD ≤ 0, MAX_LOD ≥ 16:
+  // the reference's integer-log2 shortcut) instead of to even (SampleLod.h nearestMipLevel).
+  bool nearestTiesUp = false;
   bool yDown = false;
   // Depth textures (GL 1.4 §3.8.14): compare r against the texel when compare is set.
   bool depth = false, compare = false;

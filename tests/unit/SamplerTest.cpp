@@ -212,6 +212,30 @@ TEST(SamplerLevels, NearestMipTiesExactVsLlvmpipe) {
   EXPECT_EQ(levelReadAt(GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST, true, 9.0f), 3);
 }
 
+// Ties from geometry (ρ² = 2, 8, 32: λ = 0.5, 1.5, 2.5 exactly) with default parameters: the
+// reference's integer-log2 shortcut rounds up (levels 1, 2, 3); with MIN_LOD 0.25 it rounds to
+// even (0, 2, 2) (probed). The exact profile: the spec's 0, 1, 2 either way.
+TEST(SamplerLevels, NearestMipGeometryTies) {
+  const int f[3] = {1, 2, 4};  // ddx = (f, f) texels, ddy = (0, ½): ρ² = 2f²
+  const int up[3] = {1, 2, 3}, even[3] = {0, 2, 2}, exact[3] = {0, 1, 2};
+  for (int minLodSet = 0; minLodSet < 2; ++minLodSet)
+    for (int i = 0; i < 3; ++i)
+      for (bool llvm : {false, true}) {
+        TextureObject t = makeTex(kTex2D, 64, 64, 1, 7, [](int lv, int, int, int) { return grey(10 * (lv + 1)); });
+        setFilters(t, GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST);
+        if (minLodSet) t.sampler.minLod = 0.25f;
+        SamplerView v = build(t, llvm);
+        Quad q;
+        for (int l = 0; l < 4; ++l) {
+          q.c[0][l] = 0.25f + float(l & 1) * float(f[i]) / 64;
+          q.c[1][l] = 0.25f + float(l & 1) * float(f[i]) / 64 + float(l >> 1) * 0.5f / 64;
+        }
+        q = sampleAt(v, q);
+        const int want = !llvm ? exact[i] : (minLodSet ? even[i] : up[i]);
+        EXPECT_EQ(to8(q.out[0][0]) / 10 - 1, want) << "f " << f[i] << " llvm " << llvm << " minLod " << minLodSet;
+      }
+}
+
 TEST(SamplerLevels, MinMagSwitchPoint) {
   // exact: c = 0.5 for MAG = LINEAR with MIN = NEAREST_MIPMAP_*: λ = 0.4 magnifies (LINEAR on the
   // base level); llvmpipe: c = 0, λ = 0.4 minifies with NEAREST on level 0.
