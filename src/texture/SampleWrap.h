@@ -139,10 +139,11 @@ struct LinearTap8 {
   int w;  // weight of i1 in 1/256 steps, 0..255
 };
 
-// U = roundeven(s·N·256) − 128 (s·N·256 is exact: N·256 scales by... N then a power of two),
-// index U >> 8 (floor), weight U & 255 (SPEC_NOTES 0, 7.6). REPEAT: both indices mod N; the
-// fraction of s is taken first (identical for power-of-two N, and it keeps U in range).
-// CLAMP_TO_EDGE: both indices clamped to [0, N−1], the weight kept.
+// U = roundeven(s·N·256) − 128, index U >> 8 (floor), weight U & 255 (SPEC_NOTES 0, 7.6).
+// Probed on Mesa 22.3.6 with a 2-texel ramp: s·512 = k + 0.7 at every pixel matches roundeven on
+// 64/64 pixels, truncation on 0/64. REPEAT: both indices mod N, the fraction of s taken first
+// (identical for power-of-two N, and it keeps U in range; for a 3-texel NPOT ramp it matched the
+// reference on 64/64 pixels). CLAMP_TO_EDGE: both indices clamped to [0, N−1], the weight kept.
 template <Wrap W>
 inline LinearTap8 wrapLinear8(float s, int n) {
   const float fn = float(n);
