@@ -27,8 +27,12 @@ target_compile_options(gl_compat_obj PRIVATE ${GL_COMPAT_WARNINGS} -fvisibility=
 target_compile_definitions(gl_compat_obj PRIVATE GL_COMPAT_BUILDING=1)
 # SSE4.2 is the floor (DESIGN.md: runtime dispatch to AVX2/AVX-512 above an SSE4 fallback);
 # x86-64-v2 brings no FMA, so rounding does not change with the target.
+# Highway's SSE4 target also demands AES and CLMUL, which x86-64-v2 lacks: without
+# HWY_DISABLE_PCLMUL_AES every Highway operation would compile for SSE2 (measured: the bilinear
+# sampler ran at 70-80 Mpixel/s instead of 100-118). We use neither instruction.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(gl_compat_obj PRIVATE -march=x86-64-v2)
+  target_compile_definitions(gl_compat_obj PRIVATE HWY_DISABLE_PCLMUL_AES=1)
 endif()
 
 add_library(gl_compat SHARED $<TARGET_OBJECTS:gl_compat_obj>)
