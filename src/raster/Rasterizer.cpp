@@ -120,13 +120,14 @@ inline void textureStage(const K& key, const Setup& s, lanes::F4 fx, lanes::F4 f
   namespace hn = lanes::hn;
   using lanes::F4;
   const TextureUniforms& tu = *s.texU;
-  Quad4 texel[kRasterTexUnits];
+  alignas(16) Quad4 texel[kRasterTexUnits];
   SampleCounters counters;
   for (unsigned m = key.texUnits(); m; m &= m - 1) {
     const int u = __builtin_ctz(m);
     const SamplerView& view = tu.view[u];
-    // r is read only by 3D textures and depth comparisons; q = 1 at every vertex needs no
-    // divide (exact profile; the reference always divides, so the llvmpipe profile does too).
+    // r is read only by 3D textures and depth comparisons. q = 1 at every vertex needs no
+    // divide (Setup::texQ1): in the exact profile always; in the llvmpipe profile, which divides
+    // as the reference does, only for an affine triangle, where the interpolated q is exactly 1.
     const int nc = view.dims == 3 || view.depth ? 3 : 2;
     const bool divide = !((s.texQ1 >> u) & 1u);
     auto interp = [&](int k) {
@@ -141,16 +142,31 @@ inline void textureStage(const K& key, const Setup& s, lanes::F4 fx, lanes::F4 f
   }
   st.lodQuads += counters.lodQuads;
   st.mipQuads += counters.mipQuads;
-  Quad4 primary, prev;
-  for (int c = 0; c < 4; ++c) hn::StoreU(rgba[c], lanes::DF(), primary.v[c]);
-  prev = primary;
+  // The chain. The previous colour stays in registers through REPLACE/MODULATE programs
+  // (EnvFastPath: applyEnvFast's operations on four lanes, same bits); a general program runs
+  // applyEnv on Quad4s.
+  const F4 primary[4] = {rgba[0], rgba[1], rgba[2], rgba[3]};
   for (unsigned m = key.texUnits(); m; m &= m - 1) {
     const int u = __builtin_ctz(m);
     const EnvProgram& env = tu.env[u];
-    if (env.fast.on) applyEnvFast(env.fast, texel[u], prev);  // REPLACE / MODULATE, inline
-    else applyEnv(env, texel, primary, prev);
+    if (env.fast.on) {
+      auto term = [&](EnvTerm t, int c) {
+        const F4 tx = hn::Load(lanes::DF(), texel[u].v[c]);
+        const F4 v = t == EnvTerm::Texture ? tx : t == EnvTerm::Previous ? rgba[c] : hn::Mul(tx, rgba[c]);
+        rgba[c] = lanes::clamp01(v);  // max(v, 0) then min(., 1): NaN -> 0, as envClamp01
+      };
+      for (int c = 0; c < 3; ++c) term(env.fast.rgb, c);
+      term(env.fast.alpha, 3);
+    } else {
+      alignas(16) Quad4 prim, prev;
+      for (int c = 0; c < 4; ++c) {
+        hn::Store(primary[c], lanes::DF(), prim.v[c]);
+        hn::Store(rgba[c], lanes::DF(), prev.v[c]);
+      }
+      applyEnv(env, texel, prim, prev);
+      for (int c = 0; c < 4; ++c) rgba[c] = hn::Load(lanes::DF(), prev.v[c]);
+    }
   }
-  for (int c = 0; c < 4; ++c) rgba[c] = hn::LoadU(lanes::DF(), prev.v[c]);
 }
 
 // Stores the live lanes of v at base[row0..row0+1] and base[row1..row1+1]. A whole quad is two
@@ -595,6 +611,10 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
       for (int c = 0; c < 4; ++c) s.flat[c] = flatColor[c];
     for (unsigned m = key.texUnits; m; m &= m - 1) {
       const int u = __builtin_ctz(m);
+      // Affine with q = 1 at every vertex: the q plane is exactly (1, 0, 0), so the divide the
+      // reference does changes nothing and is skipped.
+      if (!key.perspective && a.tex[u][3] == 1.0f && b.tex[u][3] == 1.0f && v2.tex[u][3] == 1.0f)
+        s.texQ1 |= uint8_t(1u << u);
       for (int k = 0; k < 4; ++k)
         s.tex[u][k] = key.perspective ? fs.plane(a.tex[u][k] * a.oow, b.tex[u][k] * b.oow, v2.tex[u][k] * v2.oow)
                                       : fs.plane(a.tex[u][k], b.tex[u][k], v2.tex[u][k]);
