@@ -250,6 +250,55 @@ void flatMaskScissor(int w, int h) {
   glDisable(GL_SCISSOR_TEST);
 }
 
+// Textured: a mipmapped ground plane in perspective (trilinear, MODULATE) and random textured
+// triangles on two units (ADD on unit 1), so the tile workers share the samplers and the counters
+// of λ and mip levels add up.
+void texturedPlaneAndUnits(int w, int h) {
+  Rng rng(31);
+  auto texture = [&](GLenum minFilter) {
+    GLuint t = 0;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    for (int l = 0, s = 64; s >= 1; ++l, s /= 2) {
+      std::vector<uint8_t> img(size_t(s) * size_t(s) * 4);
+      for (uint8_t& b : img) b = uint8_t(rng.below(256));
+      glTexImage2D(GL_TEXTURE_2D, l, GL_RGBA, s, s, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(minFilter));
+    glEnable(GL_TEXTURE_2D);
+  };
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-0.1, 0.1, -0.1 * h / w, 0.1 * h / w, 0.1, 100.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  texture(GL_LINEAR_MIPMAP_LINEAR);
+  glBegin(GL_QUADS);
+  glColor3f(1, 0.9f, 0.8f);
+  glTexCoord2f(0, 0); glVertex3f(-20, -1, -0.2f);
+  glTexCoord2f(16, 0); glVertex3f(20, -1, -0.2f);
+  glTexCoord2f(16, 16); glVertex3f(20, -1, -90);
+  glTexCoord2f(0, 16); glVertex3f(-20, -1, -90);
+  glEnd();
+  glActiveTexture(GL_TEXTURE1);
+  texture(GL_NEAREST_MIPMAP_LINEAR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
+  gltest::windowOrtho(w, h);
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < 600; ++i) {
+    randomColour(rng);
+    glMultiTexCoord2f(GL_TEXTURE0, float(rng.uniform(-2, 2)), float(rng.uniform(-2, 2)));
+    glMultiTexCoord4f(GL_TEXTURE1, float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 0, float(rng.uniform(0.5, 2)));
+    glVertex3f(float(rng.uniform(-20.0, w + 20.0)), float(rng.uniform(-20.0, h + 20.0)), float(rng.uniform(-1.0, 1.0)));
+  }
+  glEnd();
+  glDisable(GL_TEXTURE_2D);
+  glActiveTexture(GL_TEXTURE0);
+  glDisable(GL_TEXTURE_2D);
+}
+
 struct Case {
   const char* name;
   Scene scene;
@@ -260,6 +309,7 @@ const Case kCases[] = {
     {"bigOverlapping", bigOverlapping},
     {"clippedPerspective", clippedPerspective},
     {"flatMaskScissor", flatMaskScissor},
+    {"texturedPlaneAndUnits", texturedPlaneAndUnits},
 };
 
 class ThreadsTest : public ::testing::TestWithParam<GLCompatProfile> {};
