@@ -9,6 +9,7 @@
 #include "texture/SampleFilter.h"
 #include "texture/SampleLod.h"
 #include "texture/SampleSimd.h"
+#include "texture/SampleSimd8.h"
 #include "texture/SamplerView.h"
 
 namespace gl_compat::sample {

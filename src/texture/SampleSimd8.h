@@ -1,0 +1,138 @@
+// src/texture/SampleSimd8.h — llvmpipe's 8-bit ("AoS") filter for 2D REPEAT / CLAMP_TO_EDGE on
+// four SIMD lanes, on packed texels: the four pixels' RGBA8 in one register, the lerps in 16-bit
+// lanes (two pixels per register). Each step computes what the scalar level8 (SampleFilter.h,
+// SampleWrap.h wrapLinear8 / lerp8) computes, bit for bit; SamplerTest checks they agree.
+#pragma once
+#include "texture/SampleSimd.h"
+
+namespace gl_compat::sample::simd {
+
+using DU8 = hn::FixedTag<uint8_t, 16>;
+using DU8H = hn::FixedTag<uint8_t, 8>;
+using DU16 = hn::FixedTag<uint16_t, 8>;
+using DI16 = hn::FixedTag<int16_t, 8>;
+using V16 = hn::Vec<DU16>;
+
+struct Taps8 {
+  I4 i0, i1, w;
+};
+
+// wrapLinear8 on four lanes: U = roundeven(s'·N·256) − 128, index U >> 8, weight U & 255.
+// s'·N·256 is computed as s'·(256N): scaling by a power of two commutes with rounding, so the
+// product is the scalar code's (s'·N)·256 (tiny products round to the integer 0 either way).
+// REPEAT: s' = frac(s) in [0, 1), so s'·256N is in [0, 2^22] and 2^23 + s'·256N rounds it to an
+// integer exactly as cvtps2dq does (the ulp there is 1); U is in [−128, 256N − 128], the index
+// in [−1, N−1]. CLAMP_TO_EDGE: the scalar code clamps s to [−1, 2] (NaN → 0) and clamps both
+// indices to [0, N−1]. Clamping s·256N to [−256, 256N − 1] (NaN → −256) instead changes an
+// index only where both indices end up on the same edge texel (U < 0: both 0; U ≥ 256N − 256:
+// both N−1), where the weight multiplies a zero difference; it keeps |s·256N| < 2^22 for
+// rintSmall.
+template <WrapClass WC, bool Pot>
+HWY_INLINE Taps8 linear8x4(F4 s, int n) {
+  const float n256 = float(n) * 256.0f;
+  I4 u;
+  if constexpr (WC == WrapClass::Repeat) {
+    const F4 x = hn::Mul(fracRepeat4(s), fsplat(n256));
+    u = hn::Sub(hn::BitCast(DI(), hn::Add(x, fsplat(8388608.0f))), isplat(0x4B000000 + 128));
+  } else {
+    const F4 x = hn::Min(maxNaNLow(hn::Mul(s, fsplat(n256)), fsplat(-256.0f)), fsplat(n256 - 1.0f));
+    u = hn::Sub(rintSmall(x), isplat(128));
+  }
+  const I4 i = hn::ShiftRight<8>(u);
+  Taps8 t;
+  t.w = hn::And(u, isplat(255));
+  if constexpr (WC == WrapClass::Repeat) {
+    repeatPair4<Pot>(i, n, t.i0, t.i1);
+  } else {
+    t.i0 = hn::Max(i, isplat(0));  // i ≥ −2
+    t.i1 = clampI4(hn::Add(i, isplat(1)), 0, n - 1);
+  }
+  return t;
+}
+
+HWY_INLINE void widen(I4 packed, V16& lo, V16& hi) {
+  const auto b = hn::BitCast(DU8(), packed);
+  lo = hn::ZipLower(DU16(), b, hn::Zero(DU8()));
+  hi = hn::ZipUpper(DU16(), b, hn::Zero(DU8()));
+}
+
+// Per-pixel weights 0..255 (the low byte of each lane) broadcast to the pixel's four 16-bit
+// channels: one byte shuffle per half.
+HWY_INLINE void weights16(I4 w, V16& lo, V16& hi) {
+  constexpr uint8_t Z = 0x80;  // PSHUFB: index with the top bit set gives 0
+  alignas(16) static constexpr uint8_t kLo[16] = {0, Z, 0, Z, 0, Z, 0, Z, 4, Z, 4, Z, 4, Z, 4, Z};
+  alignas(16) static constexpr uint8_t kHi[16] = {8, Z, 8, Z, 8, Z, 8, Z, 12, Z, 12, Z, 12, Z, 12, Z};
+  const auto b = hn::BitCast(DU8(), w);
+  lo = hn::BitCast(DU16(), hn::TableLookupBytesOr0(b, hn::Load(DU8(), kLo)));
+  hi = hn::BitCast(DU16(), hn::TableLookupBytesOr0(b, hn::Load(DU8(), kHi)));
+}
+
+// lerp8 in 16-bit lanes with wrap-around arithmetic: the low byte of a + (((b − a)·w + 128) >> 8)
+// computed mod 2^16 is the true result (SampleWrap.h lerp8).
+HWY_INLINE V16 lerp16(V16 a, V16 b, V16 w) {
+  const V16 m = hn::ShiftRight<8>(hn::Add(hn::Mul(hn::Sub(b, a), w), hn::Set(DU16(), uint16_t(128))));
+  return hn::And(hn::Add(a, m), hn::Set(DU16(), uint16_t(255)));
+}
+
+HWY_INLINE I4 narrow(V16 lo, V16 hi) {
+  const auto l = hn::DemoteTo(DU8H(), hn::BitCast(DI16(), lo));
+  const auto h = hn::DemoteTo(DU8H(), hn::BitCast(DI16(), hi));
+  return hn::BitCast(DI(), hn::Combine(DU8(), h, l));
+}
+
+template <WrapClass WC, bool Pot>
+HWY_INLINE I4 packedLinear2D(const LevelView& L, const float (&crd)[3][4]) {
+  const F4 s = hn::LoadU(DF(), crd[0]), t = hn::LoadU(DF(), crd[1]);
+  const Taps8 x = linear8x4<WC, Pot>(s, L.w), y = linear8x4<WC, Pot>(t, L.h);
+  const Footprint fp = footprint4(L, x.i0, x.i1, y.i0, y.i1);
+  V16 a0, a1, b0, b1, c0, c1, d0, d1, wx0, wx1, wy0, wy1;
+  widen(fp.t00, a0, a1);
+  widen(fp.t10, b0, b1);
+  widen(fp.t01, c0, c1);
+  widen(fp.t11, d0, d1);
+  weights16(x.w, wx0, wx1);
+  weights16(y.w, wy0, wy1);
+  const V16 lo = lerp16(lerp16(a0, b0, wx0), lerp16(c0, d0, wx0), wy0);
+  const V16 hi = lerp16(lerp16(a1, b1, wx1), lerp16(c1, d1, wx1), wy1);
+  return narrow(lo, hi);
+}
+
+// One level, NEAREST or LINEAR, as packed RGBA8 per lane (level8's values).
+template <bool Linear, WrapClass WC>
+HWY_INLINE I4 packed8x2D(const LevelView& L, const float (&crd)[3][4]) {
+  if constexpr (!Linear) {
+    const F4 s = hn::LoadU(DF(), crd[0]), t = hn::LoadU(DF(), crd[1]);
+    return gather4(L.texels, hn::Add(hn::Mul(nearest4<WC>(t, L.h), isplat(L.w)), nearest4<WC>(s, L.w)));
+  } else {
+    if (WC == WrapClass::Repeat && isPot(L.w) && isPot(L.h)) return packedLinear2D<WC, true>(L, crd);
+    return packedLinear2D<WC, false>(L, crd);
+  }
+}
+
+// The mip blend of two packed levels with one weight for the quad (lerp8 on each channel).
+HWY_INLINE I4 lerpPacked(I4 a, I4 b, int w) {
+  const V16 ws = hn::Set(DU16(), uint16_t(w));
+  V16 a0, a1, b0, b1;
+  widen(a, a0, a1);
+  widen(b, b0, b1);
+  return narrow(lerp16(a0, b0, ws), lerp16(a1, b1, ws));
+}
+
+// x/255 for an integer x in 0..255, correctly rounded (the division's bits) without a divide:
+// 1/255 = 2^-8 + 2^-16 + …, x·(2^-8 + 2^-16) is exact (17 bits) and adding x·c_lo rounds once
+// to the quotient's float for all 256 values (SamplerTest checks every one).
+inline constexpr float kInv255Hi = 0x1.01p-8f, kInv255Lo = 0x1.010102p-24f;
+HWY_INLINE F4 unorm8ToFloat(I4 x) {
+  const F4 f = hn::ConvertTo(DF(), x);
+  return hn::Add(hn::Mul(f, fsplat(kInv255Hi)), hn::Mul(f, fsplat(kInv255Lo)));
+}
+
+// Packed RGBA8 → out[c][lane] = byte / 255.
+HWY_INLINE void unpackToFloat(I4 p, float (&out)[4][4]) {
+  hn::StoreU(unorm8ToFloat(channel<0>(p)), DF(), out[0]);
+  hn::StoreU(unorm8ToFloat(channel<1>(p)), DF(), out[1]);
+  hn::StoreU(unorm8ToFloat(channel<2>(p)), DF(), out[2]);
+  hn::StoreU(unorm8ToFloat(channel<3>(p)), DF(), out[3]);
+}
+
+}  // namespace gl_compat::sample::simd
