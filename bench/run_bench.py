@@ -4,8 +4,9 @@
 Each implementation runs in its own process (gl_compat and Debian's OSMesa both export the GL
 entry points), built from the same scene code: bench_ours (gl_compat) and bench_ref (OSMesa).
 
-  gl_compat-1t   bench_ours, GL_COMPAT_THREADS=1
-  gl_compat-all  bench_ours, GL_COMPAT_THREADS unset (the library's default: all cores)
+  gl_compat-1t     bench_ours, GL_COMPAT_THREADS=1, GL_COMPAT_PROFILE=exact
+  gl_compat-lp-1t  bench_ours, GL_COMPAT_THREADS=1, GL_COMPAT_PROFILE=llvmpipe
+  gl_compat-all    bench_ours, GL_COMPAT_THREADS unset (the library's default: all cores), exact
   llvmpipe-1t    bench_ref,  LP_NUM_THREADS=1
   llvmpipe-all   bench_ref,  LP_NUM_THREADS unset (llvmpipe's default: all cores)
   softpipe       bench_ref,  GALLIUM_DRIVER=softpipe (single-threaded; fewer frames, it is slow)
@@ -33,14 +34,19 @@ import time
 
 # Knobs this script controls; they are removed from the inherited environment so a stray
 # setting in the caller's shell cannot silently change what an entry measures.
-CONTROLLED_ENV = ("GL_COMPAT_THREADS", "LP_NUM_THREADS", "GALLIUM_DRIVER", "LIBGL_ALWAYS_SOFTWARE")
+CONTROLLED_ENV = ("GL_COMPAT_THREADS", "GL_COMPAT_PROFILE", "LP_NUM_THREADS", "GALLIUM_DRIVER",
+                  "LIBGL_ALWAYS_SOFTWARE")
 # Knobs recorded (not changed) because they alter what runs.
-RECORDED_ENV = ("GL_COMPAT_PROFILE", "GL_COMPAT_GENERIC", "GALLIVM_PERF", "LP_PERF", "LP_DEBUG")
+RECORDED_ENV = ("GL_COMPAT_GENERIC", "GALLIVM_PERF", "LP_PERF", "LP_DEBUG")
 
 IMPLS = [
-    {"name": "gl_compat-1t", "binary": "ours", "env": {"GL_COMPAT_THREADS": "1"},
+    {"name": "gl_compat-1t", "binary": "ours",
+     "env": {"GL_COMPAT_THREADS": "1", "GL_COMPAT_PROFILE": "exact"},
      "threads": "1", "baseline": "llvmpipe-1t"},
-    {"name": "gl_compat-all", "binary": "ours", "env": {}, "threads": "all",
+    {"name": "gl_compat-lp-1t", "binary": "ours",
+     "env": {"GL_COMPAT_THREADS": "1", "GL_COMPAT_PROFILE": "llvmpipe"},
+     "threads": "1", "baseline": "llvmpipe-1t"},
+    {"name": "gl_compat-all", "binary": "ours", "env": {"GL_COMPAT_PROFILE": "exact"}, "threads": "all",
      "baseline": "llvmpipe-all"},
     {"name": "llvmpipe-1t", "binary": "ref", "env": {"LP_NUM_THREADS": "1"}, "threads": "1",
      "baseline": "llvmpipe-1t", "expect_renderer": "llvmpipe"},
@@ -327,14 +333,15 @@ def main():
             entry["notes"].append("gl_compat: the image depends on the thread count "
                                   "(1 thread and all threads differ)")
         if "llvmpipe-1t" in res:
-            for name in ("gl_compat-1t", "gl_compat-all"):
+            for name in ("gl_compat-1t", "gl_compat-lp-1t", "gl_compat-all"):
                 if name in res:
                     same = res[name]["image_hash"] == res["llvmpipe-1t"]["image_hash"]
                     res[name]["image_matches_llvmpipe"] = same
                     entry["notes"].append(f"{name}: image {'identical to' if same else 'differs from'}"
                                           " llvmpipe's")
         ratios = {}
-        for ours, ref in (("gl_compat-1t", "llvmpipe-1t"), ("gl_compat-all", "llvmpipe-all"),
+        for ours, ref in (("gl_compat-1t", "llvmpipe-1t"), ("gl_compat-lp-1t", "llvmpipe-1t"),
+                          ("gl_compat-all", "llvmpipe-all"),
                           ("softpipe", "llvmpipe-1t")):
             if ours in res and ref in res:
                 ratios[f"{ours} vs {ref}"] = res[ours]["vs_llvmpipe"]
