@@ -28,6 +28,12 @@ struct Unorm8Table {
 };
 inline constexpr Unorm8Table kUnorm8{};
 
+// x/255 for a byte x without a divide (the SIMD unpack of SampleSimd8.h): 1/255 = 2^-8 + 2^-16
+// + …; x·(2^-8 + 2^-16) is exact (17 bits) and adding x·kInv255Lo rounds once to the float of
+// the quotient, for every x in 0..255 (checked exhaustively by SamplerTest).
+inline constexpr float kInv255Hi = 0x1.01p-8f, kInv255Lo = 0x1.010102p-24f;
+inline float unorm8ByMul(float x) { return x * kInv255Hi + x * kInv255Lo; }
+
 template <WrapClass WC>
 inline int nearestIndex(const SamplerView& v, int axis, float s, int n) {
   if constexpr (WC == WrapClass::Repeat) return wrapNearest<Wrap::Repeat>(s, n);

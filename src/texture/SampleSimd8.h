@@ -118,10 +118,8 @@ HWY_INLINE I4 lerpPacked(I4 a, I4 b, int w) {
   return narrow(lerp16(a0, b0, ws), lerp16(a1, b1, ws));
 }
 
-// x/255 for an integer x in 0..255, correctly rounded (the division's bits) without a divide:
-// 1/255 = 2^-8 + 2^-16 + …, x·(2^-8 + 2^-16) is exact (17 bits) and adding x·c_lo rounds once
-// to the quotient's float for all 256 values (SamplerTest checks every one).
-inline constexpr float kInv255Hi = 0x1.01p-8f, kInv255Lo = 0x1.010102p-24f;
+// x/255 for an integer x in 0..255, the quotient's bits without a divide (SampleFilter.h
+// unorm8ByMul, in the same order).
 HWY_INLINE F4 unorm8ToFloat(I4 x) {
   const F4 f = hn::ConvertTo(DF(), x);
   return hn::Add(hn::Mul(f, fsplat(kInv255Hi)), hn::Mul(f, fsplat(kInv255Lo)));

@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
+#include <vector>
 
 #include "texture/SampleLod.h"
 #include "texture/SampleWrap.h"
@@ -684,6 +686,80 @@ TEST(SamplerSimd, BitIdenticalToScalar) {
           }
         }
   }
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------
+// The shortcuts the SIMD code takes must give the scalar code's bits exactly.
+#include "texture/SampleFilter.h"
+
+namespace {
+
+TEST(SamplerSimd, ByteOver255WithoutDivideIsTheQuotient) {
+  for (int x = 0; x < 256; ++x) {
+    volatile float f = float(x);  // keep the compiler from folding either side
+    ASSERT_EQ(sample::unorm8ByMul(f), f / 255.0f) << x;
+  }
+}
+
+// Coordinates at the places the SIMD shortcuts reason about: ±0, denormals, tiny negatives (frac
+// rounds to 1), the last float below 1, texel edges and centres and the 8-bit path's rounding
+// ties (k/N, k/N ± 1/(512N)), huge and non-finite values; sizes up to 16384 (the magic-constant
+// conversions' range), NPOT and 1-texel levels.
+TEST(SamplerSimd, EdgeCoordinatesBitIdenticalToScalar) {
+  using namespace gl_compat::sample;
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<float> sp = {0.0f, -0.0f, 1.0f, -1.0f, 2.0f, -2.0f, 0.5f, 1e-10f, -1e-10f, -1e-30f, 1e-40f, -1e-40f,
+                           1e30f, -1e30f, 3.4e38f, -3.4e38f, inf, -inf, std::nanf(""), 1e6f + 0.25f, -1e6f + 0.75f,
+                           8388608.5f, 0x1.fffffep-1f, -0x1p-24f, -0x1p-25f, 2.5f, 1.00001f, 0.99999f, -0.99999f};
+  for (int n : {13, 16, 16384})
+    for (int k = 1; k < 40; ++k) {
+      const float b = float(k) / float(n);
+      for (float d : {0.0f, 0.5f / float(n), 0.5f / float(256 * n), -0.5f / float(256 * n)}) sp.push_back(b + d);
+      sp.push_back(-b);
+      sp.push_back(std::nextafter(b, 10.0f));
+      sp.push_back(std::nextafter(b, -10.0f));
+    }
+  uint32_t rng = 777;
+  auto next = [&] { rng = rng * 1664525u + 1013904223u; return rng; };
+  const int sizes[][2] = {{16, 16}, {13, 7}, {1, 1}, {16384, 2}, {2, 16384}};
+  const GLenum mins[6] = {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+                          GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR};
+  int compared = 0;
+  for (const auto& sz : sizes) {
+    TextureObject t = makeTex(kTex2D, sz[0], sz[1], 1, 15, [&](int, int, int, int) { return next(); });
+    for (GLenum wrap : {GL_REPEAT, GL_CLAMP_TO_EDGE})
+      for (int fi = 0; fi < 12; ++fi)
+        for (int prof = 0; prof < 2; ++prof) {
+          setFilters(t, mins[fi / 2], (fi & 1) ? GL_LINEAR : GL_NEAREST);
+          t.sampler.wrapS = t.sampler.wrapT = wrap;
+          SamplerView v;
+          if (!buildSamplerView(t, 0, prof == 1, false, &v)) continue;
+          const SampleQuadFn generic =
+              sampleFn2D(v.minFilter, v.magFilter, WrapClass::Generic, prof ? Arith::LlvmAos : Arith::Exact);
+          ASSERT_NE(generic, v.sample);
+          for (size_t a = 0; a < sp.size(); ++a)
+            for (int rep = 0; rep < 2; ++rep) {
+              Quad q;
+              for (int i = 0; i < 4; ++i) {
+                q.c[0][i] = rep ? sp[(a + size_t(i) * 7) % sp.size()] : sp[a] + float(i & 1) / float(sz[0]);
+                q.c[1][i] = rep ? sp[(a * 3 + size_t(i)) % sp.size()] : sp[a] + float(i >> 1) / float(sz[1]);
+              }
+              Quad a1 = q, a2 = q;
+              SampleCounters c1, c2;
+              v.sample(v, a1.c, a1.out, c1);
+              generic(v, a2.c, a2.out, c2);
+              ++compared;
+              for (int c = 0; c < 4; ++c)
+                for (int i = 0; i < 4; ++i)
+                  ASSERT_EQ(std::memcmp(&a1.out[c][i], &a2.out[c][i], 4), 0)
+                      << "size " << sz[0] << "x" << sz[1] << " wrap " << wrap << " filters " << fi << " profile "
+                      << prof << " s " << q.c[0][i] << " t " << q.c[1][i];
+            }
+        }
+  }
+  EXPECT_GT(compared, 10000);
 }
 
 }  // namespace
