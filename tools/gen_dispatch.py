@@ -8,8 +8,9 @@ Run by src/CMakeLists.txt:
                     --out-cpp build/src/generated/Dispatch.cpp --out-coverage .../coverage.md
 
 1. Declared entry points: every prototype in GL/gl.h, GL/glext.h (regardless of
-   GL_GLEXT_PROTOTYPES) and GL/glu.h, plus the OSMesa* and gl_compat* functions of GL/osmesa.h
-   and gl_compat.h. The headers are parsed (not gl.xml), so this agrees with them exactly;
+   GL_GLEXT_PROTOTYPES) and GL/glu.h, plus the OSMesa* and gl_compat* functions of GL/osmesa.h,
+   gl_compat.h and gl_compat_texmap.h. The headers are parsed (not gl.xml), so this agrees with
+   them exactly;
    gl.h/glext.h note gl.xml aliases as "/* alias of glX */" after a prototype.
 2. Implemented entry points: definitions in any .cpp under --sources written as
    `... GLAPIENTRY glName(...) {` (also gluName, OSMesaName, gl_compatName).
@@ -59,7 +60,7 @@ class Func:
         self.name = name
         self.ret = ret          # normalised C type text
         self.params = params    # list of (type, name or None)
-        self.header = header    # "gl.h", "glext.h", "glu.h", "osmesa.h", "gl_compat.h"
+        self.header = header    # "gl.h", "glext.h", "glu.h", "osmesa.h", "gl_compat*.h"
         self.group = group      # feature/extension block, or a section name
         self.alias = alias      # gl.xml alias target, or None
 
@@ -131,15 +132,16 @@ def declared_functions(include_dir):
     funcs = []
     for rel, header, group in (("GL/gl.h", "gl.h", "gl.h"), ("GL/glext.h", "glext.h", "glext.h"),
                                ("GL/glu.h", "glu.h", "GLU"), ("GL/osmesa.h", "osmesa.h", "OSMesa"),
-                               ("gl_compat.h", "gl_compat.h", "gl_compat")):
+                               ("gl_compat.h", "gl_compat.h", "gl_compat"),
+                               ("gl_compat_texmap.h", "gl_compat_texmap.h", "gl_compat texmap")):
         path = os.path.join(include_dir, rel)
         if not os.path.exists(path):
             if header in ("gl.h", "glext.h", "glu.h"):
                 raise SystemExit("gen_dispatch: missing %s" % path)
             continue
         for fn in parse_header(path, header, group):
-            if header in ("osmesa.h", "gl_compat.h") and not fn.name.startswith(
-                    ("OSMesa", "gl_compat")):
+            if header in ("osmesa.h", "gl_compat.h", "gl_compat_texmap.h") and \
+                    not fn.name.startswith(("OSMesa", "gl_compat")):
                 continue
             funcs.append(fn)
     seen = {}
@@ -394,6 +396,8 @@ def generate(funcs, implemented, include_dir):
         out.append("#include <GL/osmesa.h>")
     if os.path.exists(os.path.join(include_dir, "gl_compat.h")):
         out.append("#include <gl_compat.h>")
+    if os.path.exists(os.path.join(include_dir, "gl_compat_texmap.h")):
+        out.append("#include <gl_compat_texmap.h>")
     out.append("")
     out.append("#include <algorithm>")
     out.append("#include <array>")
@@ -463,7 +467,7 @@ def coverage(funcs, status, called):
     order = ["implemented, tested", "implemented, untested", "alias", "no-op (colour index)",
              "missing"]
     kinds = [("gl", "GL (gl.h, glext.h)"), ("glu", "GLU (glu.h)"), ("osmesa", "OSMesa (osmesa.h)"),
-             ("gl_compat", "gl_compat extras (gl_compat.h)")]
+             ("gl_compat", "gl_compat extras (gl_compat.h, gl_compat_texmap.h)")]
     counts = {(k, b): 0 for k, _ in kinds for b in order}
     for fn, label in zip(funcs, labels):
         counts[(fn.kind, bucket(label))] += 1

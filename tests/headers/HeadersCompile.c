@@ -6,6 +6,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/glu.h>
+#include <gl_compat_texmap.h>
 
 #include <stdio.h>
 
