@@ -225,11 +225,7 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
   // To unorm8 (round half to even of v*255, SPEC_NOTES 0), colour mask and write (§4.2.2).
   // Byte c of a pixel word is channel c in memory order (little-endian hosts).
   static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "colour words assume little-endian");
-  const F4 k255 = lanes::splat(255.0f);
-  U4 px = lanes::roundToU32(hn::Mul(lanes::clamp01(rgba[0]), k255));
-  px = hn::Or(px, hn::ShiftLeft<8>(lanes::roundToU32(hn::Mul(lanes::clamp01(rgba[1]), k255))));
-  px = hn::Or(px, hn::ShiftLeft<16>(lanes::roundToU32(hn::Mul(lanes::clamp01(rgba[2]), k255))));
-  px = hn::Or(px, hn::ShiftLeft<24>(lanes::roundToU32(hn::Mul(lanes::clamp01(rgba[3]), k255))));
+  U4 px = lanes::packUnorm8(rgba[0], rgba[1], rgba[2], rgba[3]);
   const uint32_t cw = key.colorWrite();
   const uint32_t writeMask = (cw & 1 ? 0xffu : 0u) | (cw & 2 ? 0xff00u : 0u) | (cw & 4 ? 0xff0000u : 0u) |
                              (cw & 8 ? 0xff000000u : 0u);

@@ -9,6 +9,9 @@
 
 #include <cmath>
 #include <cstdint>
+#if defined(__SSE4_1__)
+#include <smmintrin.h>
+#endif
 
 namespace gl_compat::lanes {
 
@@ -61,6 +64,29 @@ inline F4 clamp01(F4 v) { return hn::Min(hn::Max(v, splat(0.0f)), splat(1.0f)); 
 
 // Round half to even (the FPU's default mode) to int32: cvtps2dq on x86.
 inline U4 roundToU32(F4 v) { return hn::BitCast(DU(), hn::NearestInt(v)); }
+
+// Four RGBA colours, channel-major (r, g, b, a: lane i is pixel i), to four RGBA8 words (byte c
+// of word i = channel c of pixel i, little-endian): round half to even of clamp01(v) * 255, NaN
+// -> 0 (SPEC_NOTES 0). On SSE4 the clamp is folded into the conversion: min(255, v * 255) keeps
+// NaN (minps returns its second operand when unordered), cvtps2dq turns NaN and anything
+// negative into a negative integer, and the unsigned-saturating packs make those 0 and cap at
+// 255 — the same bits as clamping first, in a third of the operations.
+inline U4 packUnorm8(F4 r, F4 g, F4 b, F4 a) {
+  const F4 k255 = splat(255.0f);
+#if defined(__SSE4_1__) && HWY_TARGET != HWY_EMU128 && HWY_TARGET != HWY_SCALAR
+  auto cvt = [&](F4 v) { return _mm_cvtps_epi32(_mm_min_ps(k255.raw, _mm_mul_ps(v.raw, k255.raw))); };
+  const __m128i rg = _mm_packus_epi32(cvt(r), cvt(g));  // r0..r3 g0..g3 as u16
+  const __m128i ba = _mm_packus_epi32(cvt(b), cvt(a));
+  const __m128i planar = _mm_packus_epi16(rg, ba);        // r0..r3 g0..g3 b0..b3 a0..a3 as u8
+  const __m128i interleave = _mm_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
+  return U4{_mm_shuffle_epi8(planar, interleave)};
+#else
+  U4 px = roundToU32(hn::Mul(clamp01(r), k255));
+  px = hn::Or(px, hn::ShiftLeft<8>(roundToU32(hn::Mul(clamp01(g), k255))));
+  px = hn::Or(px, hn::ShiftLeft<16>(roundToU32(hn::Mul(clamp01(b), k255))));
+  return hn::Or(px, hn::ShiftLeft<24>(roundToU32(hn::Mul(clamp01(a), k255))));
+#endif
+}
 
 // Four 32-bit values at row0[0..1] and row1[0..1] (the buffers are padded so both pairs can
 // be read even at the right and top borders).
