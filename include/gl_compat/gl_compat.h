@@ -37,6 +37,9 @@ typedef struct GLCompatStats {
   unsigned long long lodQuads;           /* quads x units whose level of detail was computed */
   unsigned long long mipQuads;           /* quads x units that read a level other than the base */
   unsigned long long llvmpipeDraws;      /* draws rendered in the llvmpipe profile (the rest: exact) */
+  unsigned long long texGenVertices;     /* vertices x texture units with a generated coordinate */
+  unsigned long long eyePositionVertices;/* vertices whose eye position texgen computed */
+  unsigned long long eyeNormalVertices;  /* vertices whose eye-space normal texgen computed */
 } GLCompatStats;
 GLAPI void GLAPIENTRY gl_compatGetStats(GLCompatStats* out);
 GLAPI void GLAPIENTRY gl_compatResetStats(void);

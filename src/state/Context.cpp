@@ -103,6 +103,20 @@ void Context::validate() {
     vs.texMatrix[u] = st.texture[u].top();
     if (vs.texMatrix[u] == Mat4(1.0f)) vs.texMatrixIdentity |= uint8_t(1u << u);
   }
+  // Texgen (§2.10.4) on the units that texture the draw; eye position and normal only when
+  // a generated coordinate needs them (issue 4 "skip what a scene doesn't need").
+  vs.texGenUnits = 0;
+  vs.needEye = vs.needNormal = false;
+  for (unsigned m = vs.texUnits; m; m &= m - 1) {
+    const int u = __builtin_ctz(m);
+    const TexGenUnitState& g = st.tex.units[u].texGen;
+    if (!(g.enabled & 0xFu)) continue;
+    vs.texGen[u] = buildTexGenUnit(g);
+    vs.texGenUnits |= uint8_t(1u << u);
+    vs.needEye |= vs.texGen[u].needsEye();
+    vs.needNormal |= vs.texGen[u].needsNormal();
+  }
+  if (vs.needNormal) vs.normalTransform = buildNormalTransform(vs.modelview, st.normalize, st.rescaleNormal);
   rs.key = key;
   rs.fb = &fb;
   rs.rect[0] = 0;
@@ -155,10 +169,13 @@ void Context::flushBatch() {
   }
   if (batch.mode == GL_QUADS) {
     // Mesa merges a quads draw only onto one whose vertex count is a multiple of four.
-    if (pending.pos.size() % 4 != 0 || (!pending.pos.empty() && pending.texUnits != batch.texUnits))
+    if (pending.pos.size() % 4 != 0 ||
+        (!pending.pos.empty() && (pending.texUnits != batch.texUnits || pending.hasNormals != batch.hasNormals)))
       drawPending();
     pending.mode = GL_QUADS;
     pending.texUnits = batch.texUnits;
+    pending.hasNormals = batch.hasNormals;
+    pending.normal.insert(pending.normal.end(), batch.normal.begin(), batch.normal.end());
     pending.pos.insert(pending.pos.end(), batch.pos.begin(), batch.pos.end());
     pending.color.insert(pending.color.end(), batch.color.begin(), batch.color.end());
     pending.tex.insert(pending.tex.end(), batch.tex.begin(), batch.tex.end());

@@ -26,13 +26,18 @@ class Context {
   bool insideBeginEnd() const { return inBeginEnd; }
   void markDirty(uint32_t bits) { dirty |= bits; }
 
-  // Starts the batch of a glBegin: records texture coordinates for the units in use.
+  // Starts the batch of a glBegin: records texture coordinates for the units in use, and
+  // normals when texgen needs them.
   void beginBatch(GLenum mode) {
     batch.clear();
     batch.mode = mode;
     batch.texUnits = 0;
     for (int u = 0; u < kMaxTextureUnits; ++u)
       if (st.tex.units[u].enabled) batch.texUnits = u + 1;
+    // Normals per vertex only when a unit in use generates a coordinate from them.
+    batch.hasNormals = false;
+    for (int u = 0; u < batch.texUnits; ++u)
+      if (st.tex.units[u].enabled && st.tex.units[u].texGen.needsNormals()) batch.hasNormals = true;
   }
   // Turns dirty state into the VertexState and RasterState a draw consumes.
   void validate();

@@ -1,7 +1,8 @@
 // src/state/TextureState.h — the texture state of a context (GL 1.5 Tables 6.19–6.21): the
 // texture objects and their name space (§3.8.12), the default objects (name 0, one per
 // target), per-unit bindings (§3.8.15 / §2.7), the active and client-active units and
-// the pixel-transfer scale/bias applied on upload (§3.6.5). Owned by GLState.
+// the pixel-transfer scale/bias applied on upload (§3.6.5), and each unit's texture coordinate
+// generation state (§2.10.4, state/TexGenState.h). Owned by GLState.
 #pragma once
 #include <GL/gl.h>
 
@@ -9,6 +10,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "state/TexGenState.h"
 #include "texture/TexEnv.h"
 #include "texture/TextureObject.h"
 #include "texture/Unpack.h"
@@ -21,6 +23,7 @@ struct TextureUnitState {
   std::array<TextureObject*, kTexTargetCount> bound{};  // never null once TextureState is built
   uint8_t enabled = 0;  // bit t: glEnable(GL_TEXTURE_1D/2D/3D/CUBE_MAP) for TexTarget t
   TexEnvState env;      // glTexEnv (texture/TexEnv.h)
+  TexGenUnitState texGen;  // glTexGen and the TEXTURE_GEN_* enables (state/TexGenState.h)
 };
 
 struct TextureState {

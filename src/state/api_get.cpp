@@ -157,6 +157,10 @@ bool query(Context& c, GLenum pname, GetValue& out) {
     out.set(B, {double((s.clipPlaneEnabled >> (pname - GL_CLIP_PLANE0)) & 1u)});
     return true;
   }
+  if (pname >= GL_TEXTURE_GEN_S && pname <= GL_TEXTURE_GEN_Q) {  // active unit (§2.10.4)
+    out.set(B, {double((s.tex.units[s.activeTexture].texGen.enabled >> (pname - GL_TEXTURE_GEN_S)) & 1u)});
+    return true;
+  }
   uint32_t dirty;
   if (GLboolean* flag = capabilityFlag(c, pname, &dirty)) {
     out.set(B, {double(*flag)});
@@ -222,6 +226,8 @@ GLAPI GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
   GLC_OUTSIDE_BEGIN_END(GL_FALSE);
   if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes)
     return (ctx->st.clipPlaneEnabled >> (cap - GL_CLIP_PLANE0)) & 1u ? GL_TRUE : GL_FALSE;
+  if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q)
+    return (ctx->st.tex.units[ctx->st.activeTexture].texGen.enabled >> (cap - GL_TEXTURE_GEN_S)) & 1u ? GL_TRUE : GL_FALSE;
   if (const int t = textureTargetBit(cap); t >= 0)
     return (ctx->st.tex.units[ctx->st.activeTexture].enabled >> t) & 1u ? GL_TRUE : GL_FALSE;
   uint32_t dirty;

@@ -52,10 +52,6 @@ const char* missingCapabilityName(GLenum cap) {
     case GL_COLOR_MATERIAL: return "GL_COLOR_MATERIAL";
     case GL_FOG: return "GL_FOG";
     case GL_TEXTURE_CUBE_MAP: return "GL_TEXTURE_CUBE_MAP";
-    case GL_TEXTURE_GEN_S: return "GL_TEXTURE_GEN_S";
-    case GL_TEXTURE_GEN_T: return "GL_TEXTURE_GEN_T";
-    case GL_TEXTURE_GEN_R: return "GL_TEXTURE_GEN_R";
-    case GL_TEXTURE_GEN_Q: return "GL_TEXTURE_GEN_Q";
     case GL_ALPHA_TEST: return "GL_ALPHA_TEST";
     case GL_STENCIL_TEST: return "GL_STENCIL_TEST";
     case GL_BLEND: return "GL_BLEND";
@@ -92,6 +88,12 @@ void setCapability(GLenum cap, GLboolean on) {
     const uint32_t bit = 1u << (cap - GL_CLIP_PLANE0);
     ctx->st.clipPlaneEnabled = on ? (ctx->st.clipPlaneEnabled | bit) : (ctx->st.clipPlaneEnabled & ~bit);
     return ctx->markDirty(kDirtyTransform);
+  }
+  if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q) {  // per unit (§2.10.4)
+    uint8_t& en = ctx->st.tex.units[ctx->st.activeTexture].texGen.enabled;
+    const uint8_t bit = uint8_t(1u << (cap - GL_TEXTURE_GEN_S));
+    en = on ? uint8_t(en | bit) : uint8_t(en & ~bit);
+    return ctx->markDirty(kDirtyTexture);
   }
   if (const int t = textureTargetBit(cap); t >= 0) {  // per unit (§3.8.15)
     uint8_t& en = ctx->st.tex.units[ctx->st.activeTexture].enabled;

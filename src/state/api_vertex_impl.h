@@ -12,6 +12,10 @@ inline void vertex4f(float x, float y, float z, float w) {
   b.pos.emplace_back(x, y, z, w);
   b.color.push_back(ctx->st.current.color);
   for (int u = 0; u < b.texUnits; ++u) b.tex.push_back(ctx->st.current.texCoord[u]);
+  if (b.hasNormals) {
+    const float* n = ctx->st.current.normal;
+    b.normal.push_back(Vec3f{n[0], n[1], n[2]});
+  }
 }
 inline void color4f(float r, float g, float b, float a) {
   if (Context* ctx = Context::current()) ctx->st.current.color = Vec4(r, g, b, a);

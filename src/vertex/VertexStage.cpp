@@ -99,11 +99,28 @@ struct Assembler {
       }
       // Colours are clamped to [0,1] per vertex (GL 1.5 §2.14.6, lighting off).
       for (int c = 0; c < 4; ++c) cv.color[c] = clamp01(b.color[i][c]);
-      // Texture coordinates through the unit's texture matrix (§2.10.2; texgen, when it
-      // comes, goes first: SPEC_NOTES 1).
+      // Texgen first, then the unit's texture matrix (§2.10.2, SPEC_NOTES 1). The eye
+      // position and normal only when a generated coordinate needs them; the reference
+      // computes the eye position for texgen unfused (probed, TexGen.h).
+      Vec4 eye(0.0f);
+      Vec3f normal{0, 0, 1};
+      if (vs.texGenUnits) {
+        if (vs.needEye) {
+          eye = transform(vs.modelview, b.pos[i]);
+          ++rs.stats->eyePositionVertices;
+        }
+        if (vs.needNormal) {
+          normal = eyeNormal(vs.normalTransform, i < b.normal.size() ? b.normal[i] : Vec3f{0, 0, 1});
+          ++rs.stats->eyeNormalVertices;
+        }
+      }
       for (unsigned m = vs.texUnits; m; m &= m - 1) {
         const int u = __builtin_ctz(m);
-        const Vec4& tc = b.tex[i * size_t(b.texUnits) + size_t(u)];
+        Vec4 tc = b.tex[i * size_t(b.texUnits) + size_t(u)];
+        if ((vs.texGenUnits >> u) & 1u) {
+          tc = generateTexCoords(vs.texGen[u], tc, b.pos[i], eye, normal);
+          ++rs.stats->texGenVertices;
+        }
         if ((vs.texMatrixIdentity >> u) & 1u) cv.tex[u] = tc;
         else cv.tex[u] = Fused ? transformFused(vs.texMatrix[u], tc) : transform(vs.texMatrix[u], tc);
       }

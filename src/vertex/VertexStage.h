@@ -8,6 +8,7 @@
 
 #include "raster/Raster.h"
 #include "state/Math.h"
+#include "texgen/TexGen.h"
 
 namespace gl_compat {
 
@@ -22,10 +23,15 @@ struct VertexBatch {
   // one, when glBegin is called: a draw without texturing records none.
   int texUnits = 0;
   std::vector<Vec4> tex;
+  // The current normal at each glVertex, recorded only when hasNormals: glBegin sets it when a
+  // texgen mode of a unit in use needs eye normals (Context::beginBatch; lighting later).
+  bool hasNormals = false;
+  std::vector<Vec3f> normal;
   void clear() {
     pos.clear();
     color.clear();
     tex.clear();
+    normal.clear();
   }
 };
 
@@ -47,6 +53,13 @@ struct VertexState {
   uint8_t texUnits = 0;
   uint8_t texMatrixIdentity = 0xFF;  // bit u: unit u's matrix is the identity
   Mat4 texMatrix[kMaxTexUnits];
+  // Texture coordinate generation (texgen/TexGen.h), applied before the texture matrix
+  // (SPEC_NOTES 1). texGenUnits: units of texUnits that generate some coordinate; the eye
+  // position and eye normal are computed per vertex only when needEye / needNormal.
+  uint8_t texGenUnits = 0;
+  bool needEye = false, needNormal = false;
+  TexGenUnit texGen[kMaxTexUnits];
+  NormalTransform normalTransform;
 };
 
 void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch);
