@@ -67,12 +67,17 @@ bool quadratic(double a, double b, double c, double* t0, double* t1) {
   return true;
 }
 
-// The smaller root that is >= 0.
-bool firstForward(double t0, double t1, double* t) {
-  if (t0 >= 0.0) return *t = t0, true;
-  if (t1 >= 0.0) return *t = t1, true;
+// The smaller root that is >= 0. A vertex on the surface itself has a root at 0 that the
+// float rounding of its coordinates may put slightly below (a point of a unit cylinder is
+// off it by up to ~1e-7): within `slack`, a few float ulps of the surface's size, that counts
+// as the hit at 0 (q = the vertex), not as a miss.
+bool firstForward(double t0, double t1, double slack, double* t) {
+  if (t0 >= -slack) return *t = std::max(t0, 0.0), true;
+  if (t1 >= -slack) return *t = std::max(t1, 0.0), true;
   return false;
 }
+
+constexpr double kHitSlack = 1e-6;
 
 }  // namespace
 
@@ -171,9 +176,7 @@ bool intersectRay(const Frame& f, const Vec3& org, const Vec3& dir, double* t) {
     case GL_COMPAT_TEXMAP_PLANE: {
       if (std::abs(dir.z) <= 1e-12) return false;  // parallel
       const double tt = -org.z / dir.z;
-      if (!(tt >= 0.0)) return false;
-      *t = tt;
-      return true;
+      return firstForward(tt, tt, kHitSlack * std::max(f.extent.x, f.extent.y), t);
     }
     case GL_COMPAT_TEXMAP_CYLINDER: {
       const double a = dir.x * dir.x + dir.y * dir.y;
@@ -182,14 +185,14 @@ bool intersectRay(const Frame& f, const Vec3& org, const Vec3& dir, double* t) {
       if (!quadratic(a, 2.0 * (org.x * dir.x + org.y * dir.y),
                      org.x * org.x + org.y * org.y - f.radius * f.radius, &t0, &t1))
         return false;
-      return firstForward(t0, t1, t);
+      return firstForward(t0, t1, kHitSlack * f.radius, t);
     }
     case GL_COMPAT_TEXMAP_SPHERE: {
       double t0, t1;
       if (!quadratic(1.0, 2.0 * glm::dot(org, dir), glm::dot(org, org) - f.radius * f.radius,
                      &t0, &t1))
         return false;
-      return firstForward(t0, t1, t);
+      return firstForward(t0, t1, kHitSlack * f.radius, t);
     }
     case GL_COMPAT_TEXMAP_BOX: {
       // Slabs: the box is the intersection of three, the ray meets it over [near, far].
@@ -205,7 +208,8 @@ bool intersectRay(const Frame& f, const Vec3& org, const Vec3& dir, double* t) {
         tFar = std::min(tFar, tb);
       }
       if (!(tNear <= tFar) || !std::isfinite(tNear) || !std::isfinite(tFar)) return false;
-      return firstForward(tNear, tFar, t);
+      return firstForward(tNear, tFar,
+                          kHitSlack * std::max(f.extent.x, std::max(f.extent.y, f.extent.z)), t);
     }
   }
   return false;
