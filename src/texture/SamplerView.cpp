@@ -74,6 +74,7 @@ SampleQuadFn selectSampleFn(const SamplerView& v) {
   WrapClass wc = WrapClass::Generic;
   if (v.wrap[0] == Wrap::Repeat && v.wrap[1] == Wrap::Repeat) wc = WrapClass::Repeat;
   else if (v.wrap[0] == Wrap::ClampToEdge && v.wrap[1] == Wrap::ClampToEdge) wc = WrapClass::Edge;
+  if (wc != WrapClass::Generic && cpuHasAvx2()) return sampleFn2DAvx2(v.minFilter, v.magFilter, wc, a);
   return sampleFn2D(v.minFilter, v.magFilter, wc, a);
 }
 
