@@ -113,7 +113,8 @@ typedef struct GLCompatTexMapParams {
 typedef enum GLCompatTexMapStatus {
   GL_COMPAT_TEXMAP_OK = 0,
   GL_COMPAT_TEXMAP_INVALID_ARGUMENT = 1, /* NULL params or a NULL array that is needed; an enum
-                                          * out of range; a non-finite centre/axis/eye/centroid;
+                                          * out of range; a non-finite centre/axis/reference/eye/
+                                          * centroid (eye and centroid only where used);
                                           * a zero axis; a radius or used extent that is not a
                                           * finite number > 0; an index >= vertexCount. */
   GL_COMPAT_TEXMAP_CAPACITY = 2,         /* gl_compatTexMapIndexed: uvCapacity is smaller than
@@ -121,7 +122,8 @@ typedef enum GLCompatTexMapStatus {
   GL_COMPAT_TEXMAP_OUT_OF_MEMORY = 3     /* gl_compatTexMapIndexed: its scratch allocation failed */
 } GLCompatTexMapStatus;
 
-/* What happened, for tests and diagnostics (every output pointer argument may be NULL). */
+/* What happened, for tests and diagnostics. The `info` argument may be NULL; it is written
+ * only when a call returns OK. */
 typedef struct GLCompatTexMapInfo {
   size_t invalidVertices; /* non-finite position (or a result that overflowed): (u,v) = (0,0) */
   size_t fallbacks;       /* O mapping replaced by the ISN of p: zero or non-finite normal, the

@@ -53,8 +53,8 @@ Vec3 centroidOf(const GLCompatTexMapParams& params, const float* positions, size
 bool validParams(const GLCompatTexMapParams* params, const float* positions,
                  const float* normals, size_t count, Frame& frame) {
   if (!params || !buildFrame(*params, frame)) return false;
-  if (params->omap < GL_COMPAT_TEXMAP_REFLECTED_RAY ||
-      params->omap > GL_COMPAT_TEXMAP_SURFACE_NORMAL)
+  const int omap = enumValue(params->omap);
+  if (omap < GL_COMPAT_TEXMAP_REFLECTED_RAY || omap > GL_COMPAT_TEXMAP_SURFACE_NORMAL)
     return false;
   const bool needsNormals = params->omap == GL_COMPAT_TEXMAP_REFLECTED_RAY ||
                             params->omap == GL_COMPAT_TEXMAP_OBJECT_NORMAL;

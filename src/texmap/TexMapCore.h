@@ -9,6 +9,8 @@
 
 #include <glm/glm.hpp>
 
+#include <cstring>
+
 namespace gl_compat::texmap {
 
 using Vec3 = glm::dvec3;
@@ -23,6 +25,17 @@ struct Frame {
   Vec3 toLocal(const Vec3& p) const { return direction(p - centre); }
   Vec3 direction(const Vec3& d) const { return {glm::dot(d, x), glm::dot(d, y), glm::dot(d, z)}; }
 };
+
+// The value a C caller stored in an enum field, read as the int it is (sizeof(enum) ==
+// sizeof(int) in the C ABI), so that an out-of-range value is seen as such and never trusted
+// by a C++ switch.
+template <typename E>
+int enumValue(const E& e) {
+  static_assert(sizeof(E) == sizeof(int));
+  int v;
+  std::memcpy(&v, &e, sizeof v);
+  return v;
+}
 
 // Fills `frame` from `params`; false for the header's INVALID_ARGUMENT cases of the surface.
 bool buildFrame(const GLCompatTexMapParams& params, Frame& frame);

@@ -89,7 +89,8 @@ double angleU(double x, double y) {
 }
 
 bool buildFrame(const GLCompatTexMapParams& p, Frame& f) {
-  if (p.surface < GL_COMPAT_TEXMAP_PLANE || p.surface > GL_COMPAT_TEXMAP_BOX) return false;
+  const int surface = enumValue(p.surface);
+  if (surface < GL_COMPAT_TEXMAP_PLANE || surface > GL_COMPAT_TEXMAP_BOX) return false;
   if (!finite3(p.center) || !finite3(p.axis) || !finite3(p.reference)) return false;
   f.surface = p.surface;
   f.centre = vec(p.center);

@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -421,6 +423,34 @@ TEST(TexMap, SeamFixUnwrapsTrianglesThatStraddleTheSeam) {
   EXPECT_EQ(out, m.idx);
 }
 
+// The header's example: corners at u = 0.95, 0.02, 0.97 become 0.95, 1.02, 0.97 (the corner
+// after the widest circular gap moves by +1); a triangle already on one side is left alone.
+TEST(TexMap, SeamFixPlacesCornersOnTheShortestArc) {
+  Mesh m;
+  for (double u : {0.95, 0.02, 0.97, 0.10, 0.30, 0.20})
+    m.add(std::cos(2 * kPi * u), std::sin(2 * kPi * u), 0);
+  m.idx = {0, 1, 2, 3, 4, 5};
+  GLCompatTexMapParams p = defaults(GL_COMPAT_TEXMAP_CYLINDER, GL_COMPAT_TEXMAP_SURFACE_NORMAL);
+  setAxisZ(p);
+  std::vector<float> uv(2 * 12);
+  std::vector<unsigned> remap(12), out(6);
+  size_t count = 0;
+  GLCompatTexMapInfo info{};
+  ASSERT_EQ(gl_compatTexMapIndexed(m.pos.data(), nullptr, 6, m.idx.data(), 2, &p, uv.data(), 12,
+                                   remap.data(), out.data(), &count, &info),
+            GL_COMPAT_TEXMAP_OK);
+  EXPECT_EQ(count, 7u);
+  EXPECT_EQ(info.seamTriangles, 1u);
+  EXPECT_EQ(out[0], 0u);
+  EXPECT_EQ(out[1], 6u);
+  EXPECT_EQ(remap[6], 1u);
+  EXPECT_EQ(out[2], 2u);
+  EXPECT_NEAR(uv[2 * 6], 1.02, 1e-6);
+  EXPECT_NEAR(uv[2 * 0], 0.95, 1e-6);
+  EXPECT_NEAR(uv[2 * 2], 0.97, 1e-6);
+  EXPECT_EQ(std::vector<unsigned>(out.begin() + 3, out.end()), (std::vector<unsigned>{3, 4, 5}));
+}
+
 TEST(TexMap, SeamFixSizeQueryCapacityAndInPlace) {
   const Mesh m = cylinderBand(8);
   const size_t tris = m.idx.size() / 3;
@@ -549,6 +579,45 @@ TEST(TexMap, DegenerateInputIsDefinedAndFinite) {
   EXPECT_EQ(uvr, uv);
   // Count 0 touches nothing, even with NULL arrays.
   EXPECT_EQ(gl_compatTexMap(nullptr, nullptr, 0, &p, nullptr, nullptr), GL_COMPAT_TEXMAP_OK);
+}
+
+// Random bit patterns (NaN, Inf, denormals, huge) as positions, normals and an eye, through
+// every S x O combination and the indexed seam fix: every (u,v) is finite, every index valid.
+TEST(TexMap, RandomBitsNeverGiveNaN) {
+  std::mt19937 rng(17);
+  auto randomFloat = [&]() {
+    if (rng() % 4 == 0) {  // a quarter are arbitrary bit patterns
+      uint32_t bits = rng();
+      float f;
+      std::memcpy(&f, &bits, sizeof f);
+      return f;
+    }
+    return std::uniform_real_distribution<float>(-3.0f, 3.0f)(rng);
+  };
+  Mesh m;
+  for (int i = 0; i < 600; ++i)
+    m.add(randomFloat(), randomFloat(), randomFloat(), randomFloat(), randomFloat(), randomFloat());
+  for (int i = 0; i < 900; ++i) m.idx.push_back(unsigned(rng() % m.count()));
+  for (int s = 0; s < 4; ++s)
+    for (int o = 0; o < 4; ++o) {
+      GLCompatTexMapParams p = defaults(GLCompatTexMapSurface(s), GLCompatTexMapOMapping(o));
+      p.eye[0] = 0.5f;
+      p.useMeshCentroid = int(rng() % 2);
+      const size_t cap = GL_COMPAT_TEXMAP_MAX_UV_COUNT(m.count(), m.idx.size() / 3);
+      std::vector<float> uv(2 * cap);
+      std::vector<unsigned> remap(cap), out(m.idx.size());
+      size_t count = 0;
+      ASSERT_EQ(gl_compatTexMapIndexed(m.pos.data(), m.nrm.data(), m.count(), m.idx.data(),
+                                       m.idx.size() / 3, &p, uv.data(), cap, remap.data(),
+                                       out.data(), &count, nullptr),
+                GL_COMPAT_TEXMAP_OK);
+      ASSERT_LE(count, cap);
+      for (size_t i = 0; i < 2 * count; ++i) ASSERT_TRUE(std::isfinite(uv[i])) << s << o << i;
+      for (size_t i = 0; i < out.size(); ++i) {
+        ASSERT_LT(out[i], count);
+        ASSERT_EQ(remap[out[i]], m.idx[i]);
+      }
+    }
 }
 
 TEST(TexMap, InvalidArgumentsWriteNothing) {
