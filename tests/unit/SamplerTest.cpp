@@ -662,7 +662,13 @@ TEST(SamplerSimd, BitIdenticalToScalar) {
           if (!buildSamplerView(t, 0, prof == 1, false, &v)) continue;  // NPOT chain ends early
           const Arith a = prof ? Arith::LlvmAos : Arith::Exact;
           const SampleQuadFn generic = sampleFn2D(v.minFilter, v.magFilter, WrapClass::Generic, a);
+          const SampleQuadFn sse4 =
+              sampleFn2D(v.minFilter, v.magFilter, wrap == GL_REPEAT ? WrapClass::Repeat : WrapClass::Edge, a);
           ASSERT_NE(generic, v.sample);
+          if (cpuHasAvx2()) {
+            EXPECT_EQ(v.sample, sampleFn2DAvx2(v.minFilter, v.magFilter,
+                                               wrap == GL_REPEAT ? WrapClass::Repeat : WrapClass::Edge, a));
+          }
           for (int k = 0; k < 400; ++k) {
             Quad q;
             const float scale = float(next() % 1000) / 100.0f - 2.0f;
@@ -673,14 +679,17 @@ TEST(SamplerSimd, BitIdenticalToScalar) {
             }
             if (k % 50 == 0) q.c[0][1] = std::nanf("");
             if (k % 50 == 1) q.c[1][2] = 1e30f;
-            Quad a1 = q, a2 = q;
-            SampleCounters c1, c2;
+            Quad a1 = q, a2 = q, a3 = q;
+            SampleCounters c1, c2, c3;
             v.sample(v, a1.c, a1.out, c1);
             generic(v, a2.c, a2.out, c2);
+            sse4(v, a3.c, a3.out, c3);  // the SSE4 build of the SIMD instance (v.sample may be AVX2's)
             for (int c = 0; c < 4; ++c)
-              for (int i = 0; i < 4; ++i)
+              for (int i = 0; i < 4; ++i) {
                 ASSERT_EQ(a1.out[c][i], a2.out[c][i]) << "wrap " << wrap << " filters " << fi << " profile " << prof
                                                       << " s " << q.c[0][i] << " t " << q.c[1][i];
+                ASSERT_EQ(a3.out[c][i], a2.out[c][i]) << "SSE4, wrap " << wrap << " filters " << fi;
+              }
             EXPECT_EQ(c1.lodQuads, c2.lodQuads);
             EXPECT_EQ(c1.mipQuads, c2.mipQuads);
           }
@@ -736,8 +745,11 @@ TEST(SamplerSimd, EdgeCoordinatesBitIdenticalToScalar) {
           t.sampler.wrapS = t.sampler.wrapT = wrap;
           SamplerView v;
           if (!buildSamplerView(t, 0, prof == 1, false, &v)) continue;
-          const SampleQuadFn generic =
-              sampleFn2D(v.minFilter, v.magFilter, WrapClass::Generic, prof ? Arith::LlvmAos : Arith::Exact);
+          const Arith ar = prof ? Arith::LlvmAos : Arith::Exact;
+          const WrapClass wc = wrap == GL_REPEAT ? WrapClass::Repeat : WrapClass::Edge;
+          const SampleQuadFn generic = sampleFn2D(v.minFilter, v.magFilter, WrapClass::Generic, ar);
+          // v.sample (AVX2's build where the CPU has it) and the SSE4 build against the scalar code.
+          const SampleQuadFn simd[2] = {v.sample, sampleFn2D(v.minFilter, v.magFilter, wc, ar)};
           ASSERT_NE(generic, v.sample);
           for (size_t a = 0; a < sp.size(); ++a)
             for (int rep = 0; rep < 2; ++rep) {
@@ -746,16 +758,20 @@ TEST(SamplerSimd, EdgeCoordinatesBitIdenticalToScalar) {
                 q.c[0][i] = rep ? sp[(a + size_t(i) * 7) % sp.size()] : sp[a] + float(i & 1) / float(sz[0]);
                 q.c[1][i] = rep ? sp[(a * 3 + size_t(i)) % sp.size()] : sp[a] + float(i >> 1) / float(sz[1]);
               }
-              Quad a1 = q, a2 = q;
-              SampleCounters c1, c2;
-              v.sample(v, a1.c, a1.out, c1);
+              Quad a2 = q;
+              SampleCounters c2;
               generic(v, a2.c, a2.out, c2);
-              ++compared;
-              for (int c = 0; c < 4; ++c)
-                for (int i = 0; i < 4; ++i)
-                  ASSERT_EQ(std::memcmp(&a1.out[c][i], &a2.out[c][i], 4), 0)
-                      << "size " << sz[0] << "x" << sz[1] << " wrap " << wrap << " filters " << fi << " profile "
-                      << prof << " s " << q.c[0][i] << " t " << q.c[1][i];
+              for (SampleQuadFn fn : simd) {
+                Quad a1 = q;
+                SampleCounters c1;
+                fn(v, a1.c, a1.out, c1);
+                ++compared;
+                for (int c = 0; c < 4; ++c)
+                  for (int i = 0; i < 4; ++i)
+                    ASSERT_EQ(std::memcmp(&a1.out[c][i], &a2.out[c][i], 4), 0)
+                        << "size " << sz[0] << "x" << sz[1] << " wrap " << wrap << " filters " << fi << " profile "
+                        << prof << " s " << q.c[0][i] << " t " << q.c[1][i] << (fn == v.sample ? "" : " (SSE4)");
+              }
             }
         }
   }
