@@ -49,9 +49,9 @@ typedef enum GLCompatTexMapSurface {
   GL_COMPAT_TEXMAP_SPHERE = 2,
   /* The box |x| <= extent[0], |y| <= extent[1], |z| <= extent[2]. Each face holds one cell of a
    * 3 x 2 atlas; the face is chosen, and its (s,t) computed, exactly as a GL cube map selects a
-   * face by the major axis of (x/extent[0], y/extent[1], z/extent[2]) (GL 1.5 §3.8.6, Table
-   * 3.19: s = (sc/|ma| + 1)/2, t = (tc/|ma| + 1)/2). Face f (0..5 = +x, -x, +y, -y, +z, -z)
-   * lands in column f % 3, row f / 3:  u = (f % 3 + s) / 3,  v = (f / 3 + t) / 2.
+   * face by the major axis of (x/extent[0], y/extent[1], z/extent[2]) (the (sc, tc, ma)
+   * table of GL 1.5 §3.8.6: s = (sc/|ma| + 1)/2, t = (tc/|ma| + 1)/2). Face f (0..5 = +x, -x,
+   * +y, -y, +z, -z) lands in column f % 3, row f / 3:  u = (f % 3 + s) / 3,  v = (f / 3 + t) / 2.
    * Ties of the major axis go to x, then y; a zero major coordinate counts as positive. */
   GL_COMPAT_TEXMAP_BOX = 3
 } GLCompatTexMapSurface;
@@ -60,7 +60,7 @@ typedef enum GLCompatTexMapSurface {
 typedef enum GLCompatTexMapOMapping {
   /* Reflected ray (the paper's environment-map O mapping): the ray from the vertex p along
    * R = V - 2N(N·V), V = normalize(p - eye), N = normalize(normal) — the reflection formula of
-   * GL's sphere/reflection texgen (GL 1.5 §2.11.4) — meets the surface. Needs normals and
+   * GL's sphere/reflection texgen (GL 1.5 §2.10.4) — meets the surface. Needs normals and
    * params->eye. Never flipped (a reflection that looks into the object sees the far side of the
    * environment; flipping it would mirror the environment). */
   GL_COMPAT_TEXMAP_REFLECTED_RAY = 0,

@@ -103,7 +103,7 @@ void mapVertices(const float* positions, const float* normals, size_t count,
             dir = n;
             ok = true;
           } else {
-            // R = V - 2N(N·V), V from the eye to the vertex (GL 1.5 §2.11.4's reflection).
+            // R = V - 2N(N·V), V from the eye to the vertex (GL 1.5 §2.10.4's reflection).
             Vec3 v;
             if (unitDirection(p - eye, &v)) ok = unitDirection(v - 2.0 * n * glm::dot(n, v), &dir);
           }

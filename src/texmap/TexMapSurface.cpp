@@ -1,7 +1,7 @@
 // src/texmap/TexMapSurface.cpp — the intermediate surfaces of gl_compat_texmap.h: frame
 // validation, the S mappings (plane, cylinder, sphere, box -> (u,v)), the ISN projection and
 // the ray/surface intersection the other O mappings use. Formulas are the header's; the box
-// uses the GL cube-map face table (GL 1.5 §3.8.6, Table 3.19).
+// uses the GL cube-map face table (GL 1.5 §3.8.6).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -31,7 +31,7 @@ int majorAxis(const Vec3& s) {
   return 2;
 }
 
-// GL 1.5 Table 3.19: (sc, tc, ma) for the face of major axis `axis` and sign of `s` on it.
+// GL 1.5 §3.8.6's table: (sc, tc, ma) for the face of major axis `axis` and sign of `s` on it.
 Uv boxUv(const Frame& f, const Vec3& q) {
   const Vec3 s = q / f.extent;
   const int axis = majorAxis(s);

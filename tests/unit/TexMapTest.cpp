@@ -2,7 +2,7 @@
 // Sloan's S and O mappings) on analytic shapes, through the public C API: the spherical mapping
 // of a sphere from its centroid is exact (θ,φ), the planar mapping is affine, the cylindrical
 // mapping gives angle/2π and height, the ISN of a cylinder, the reflected ray for a known eye,
-// the box atlas (GL 1.5 Table 3.19), the half-space flip on a concave torus, the seam and pole
+// the box atlas (GL 1.5 §3.8.6), the half-space flip on a concave torus, the seam and pole
 // fix of the indexed variant (copies, remap, capacity), and degenerate / invalid input.
 #include <gtest/gtest.h>
 
@@ -281,7 +281,7 @@ TEST(TexMap, ReflectedRayForAKnownEye) {
   EXPECT_NEAR(uv[1], 0.75, 1e-6);
 }
 
-// The box atlas: face by the major axis, (s,t) by GL 1.5 Table 3.19, face f in cell
+// The box atlas: face by the major axis, (s,t) by the table of GL 1.5 §3.8.6, face f in cell
 // (f % 3, f / 3) of a 3 x 2 grid.
 TEST(TexMap, BoxUsesTheCubeMapFaceTable) {
   GLCompatTexMapParams p = defaults(GL_COMPAT_TEXMAP_BOX, GL_COMPAT_TEXMAP_SURFACE_NORMAL);
@@ -292,7 +292,7 @@ TEST(TexMap, BoxUsesTheCubeMapFaceTable) {
   const double pts[6][3] = {{2, 0.5, -0.5}, {-2, 0.5, -0.5}, {1, 1, -0.5},
                             {1, -1, -0.5},  {1, 0.5, 1},     {1, 0.5, -1}};
   for (const auto& q : pts) m.add(q[0], q[1], q[2]);
-  // (sc, tc) of Table 3.19 with (rx, ry, rz) the scaled point.
+  // (sc, tc) of that table with (rx, ry, rz) the scaled point.
   const double sc[6] = {0.5, -0.5, 0.5, 0.5, 0.5, -0.5};
   const double tc[6] = {-0.5, -0.5, -0.5, 0.5, -0.5, -0.5};
   const std::vector<float> uv = mapAll(m, p, nullptr, false);
