@@ -17,6 +17,8 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/tools/gen_dispatch.py ${GL_COMPAT_SOURCES} ${GL_COMPAT_TEST_SOURCES}
           ${PROJECT_SOURCE_DIR}/include/gl_compat/GL/gl.h ${PROJECT_SOURCE_DIR}/include/gl_compat/GL/glext.h
           ${PROJECT_SOURCE_DIR}/include/gl_compat/GL/glu.h
+          ${PROJECT_SOURCE_DIR}/include/gl_compat/gl_compat.h
+          ${PROJECT_SOURCE_DIR}/include/gl_compat/gl_compat_texmap.h
   COMMENT "Generating entry-point stubs and coverage table")
 
 add_library(gl_compat_obj OBJECT ${GL_COMPAT_SOURCES} ${GEN_DIR}/Dispatch.cpp)
