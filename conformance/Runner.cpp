@@ -98,7 +98,9 @@ bool hasTextureTag(const std::string& tags) {
   static const char* const kTags[] = {"tex-filter", "tex-wrap", "tex-format", "tex-env", "combine",
                                       "multitexture", "lod", "mipmap", "projective", "texture-matrix",
                                       "teximage-update", "pixel-store", "border", "npot",
-                                      "reduced-precision", "depth-texture"};
+                                      "reduced-precision", "depth-texture", "texgen-object",
+                                      "texgen-eye", "texgen-sphere", "texgen-reflection",
+                                      "texgen-normal", "normals"};
   std::istringstream in(tags);
   for (std::string t; in >> t;)
     for (const char* k : kTags)
