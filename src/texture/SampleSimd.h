@@ -20,6 +20,16 @@ using lanes::DI;
 using lanes::F4;
 using lanes::I4;
 
+// GCC/Clang vector extensions for the stages that work on all four pixels' channels at once (16
+// bytes widened to 16-bit lanes): one 256-bit operation in the AVX2 build of an instance
+// (SampleTable2DAvx2.cpp), two 128-bit ones in the SSE4 build; element-wise IEEE / modular
+// integer arithmetic either way. They are only ever locals or passed by reference (passing a
+// 32-byte vector by value would differ in ABI between the two builds).
+typedef uint8_t VU8x16 __attribute__((vector_size(16)));
+typedef uint16_t VU16x16 __attribute__((vector_size(32)));
+
+HWY_INLINE VU8x16 bytesOf(I4 v) { return reinterpret_cast<VU8x16>(v.raw); }
+
 HWY_INLINE F4 fsplat(float v) { return hn::Set(DF(), v); }
 HWY_INLINE I4 isplat(int v) { return hn::Set(DI(), v); }
 

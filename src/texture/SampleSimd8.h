@@ -56,17 +56,6 @@ HWY_INLINE void widen(I4 packed, V16& lo, V16& hi) {
   hi = hn::ZipUpper(DU16(), b, hn::Zero(DU8()));
 }
 
-// Per-pixel weights 0..255 (the low byte of each lane) broadcast to the pixel's four 16-bit
-// channels: one byte shuffle per half.
-HWY_INLINE void weights16(I4 w, V16& lo, V16& hi) {
-  constexpr uint8_t Z = 0x80;  // PSHUFB: index with the top bit set gives 0
-  alignas(16) static constexpr uint8_t kLo[16] = {0, Z, 0, Z, 0, Z, 0, Z, 4, Z, 4, Z, 4, Z, 4, Z};
-  alignas(16) static constexpr uint8_t kHi[16] = {8, Z, 8, Z, 8, Z, 8, Z, 12, Z, 12, Z, 12, Z, 12, Z};
-  const auto b = hn::BitCast(DU8(), w);
-  lo = hn::BitCast(DU16(), hn::TableLookupBytesOr0(b, hn::Load(DU8(), kLo)));
-  hi = hn::BitCast(DU16(), hn::TableLookupBytesOr0(b, hn::Load(DU8(), kHi)));
-}
-
 // lerp8 in 16-bit lanes with wrap-around arithmetic: the low byte of a + (((b − a)·w + 128) >> 8)
 // computed mod 2^16 is the true result (SampleWrap.h lerp8).
 HWY_INLINE V16 lerp16(V16 a, V16 b, V16 w) {
@@ -85,16 +74,21 @@ HWY_INLINE I4 packedLinear2D(const LevelView& L, const float (&crd)[3][4]) {
   const F4 s = hn::LoadU(DF(), crd[0]), t = hn::LoadU(DF(), crd[1]);
   const Taps8 x = linear8x4<WC, Pot>(s, L.w), y = linear8x4<WC, Pot>(t, L.h);
   const Footprint fp = footprint4(L, x.i0, x.i1, y.i0, y.i1);
-  V16 a0, a1, b0, b1, c0, c1, d0, d1, wx0, wx1, wy0, wy1;
-  widen(fp.t00, a0, a1);
-  widen(fp.t10, b0, b1);
-  widen(fp.t01, c0, c1);
-  widen(fp.t11, d0, d1);
-  weights16(x.w, wx0, wx1);
-  weights16(y.w, wy0, wy1);
-  const V16 lo = lerp16(lerp16(a0, b0, wx0), lerp16(c0, d0, wx0), wy0);
-  const V16 hi = lerp16(lerp16(a1, b1, wx1), lerp16(c1, d1, wx1), wy1);
-  return narrow(lo, hi);
+  // All four pixels' channels in 16 16-bit lanes; lerp8 with wrap-around arithmetic (lerp16's).
+  const VU16x16 a = __builtin_convertvector(bytesOf(fp.t00), VU16x16);
+  const VU16x16 b = __builtin_convertvector(bytesOf(fp.t10), VU16x16);
+  const VU16x16 c = __builtin_convertvector(bytesOf(fp.t01), VU16x16);
+  const VU16x16 d = __builtin_convertvector(bytesOf(fp.t11), VU16x16);
+  const VU8x16 xb = bytesOf(x.w), yb = bytesOf(y.w);  // weight k in byte 4k
+  const VU16x16 wx = __builtin_convertvector(
+      __builtin_shufflevector(xb, xb, 0, 0, 0, 0, 4, 4, 4, 4, 8, 8, 8, 8, 12, 12, 12, 12), VU16x16);
+  const VU16x16 wy = __builtin_convertvector(
+      __builtin_shufflevector(yb, yb, 0, 0, 0, 0, 4, 4, 4, 4, 8, 8, 8, 8, 12, 12, 12, 12), VU16x16);
+  const VU16x16 h = (a + (((b - a) * wx + 128) >> 8)) & 255;
+  const VU16x16 v = (c + (((d - c) * wx + 128) >> 8)) & 255;
+  // The last lerp's low byte is the result; the narrowing conversion takes it (no mask needed).
+  const VU8x16 r = __builtin_convertvector(h + (((v - h) * wy + 128) >> 8), VU8x16);
+  return I4{reinterpret_cast<decltype(I4().raw)>(r)};
 }
 
 // One level, NEAREST or LINEAR, as packed RGBA8 per lane (level8's values).
