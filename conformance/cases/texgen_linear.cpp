@@ -408,3 +408,64 @@ CONF_CASE(texgen_projector_nearest_fine, "projective texgen-eye", 96, 96) {
   projectorMatrix(1.5f, 3, 3, 0, 0.5f, -1);
   floorAndWall();
 }
+
+// ---- state: errors and queries, recorded and compared with the reference (draws nothing) ----
+
+CONF_CASE(texgen_state_errors_queries, "texgen-eye texgen-object state", 16, 16) {
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+  conf::record("sphere_on_r", glGetError());
+  glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+  conf::record("reflection_on_q", glGetError());
+  glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+  conf::record("normal_on_q", glGetError());
+  glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+  conf::record("reflection_on_r", glGetError());
+  glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_REPLACE);
+  conf::record("bad_mode", glGetError());
+  glTexGeni(GL_Q + 1, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+  conf::record("bad_coord", glGetError());
+  glTexGenf(GL_T, GL_TEXTURE_GEN_MODE, 9217.6f);  // truncated: GL_OBJECT_LINEAR
+  conf::record("float_mode_error", glGetError());
+  GLint m = 0;
+  glGetTexGeniv(GL_T, GL_TEXTURE_GEN_MODE, &m);
+  conf::record("float_mode", m);
+  glGetTexGeniv(GL_R, GL_TEXTURE_GEN_MODE, &m);
+  conf::record("r_mode", m);
+  glTexGeni(GL_S, GL_EYE_PLANE, 2);  // a scalar plane form: (2, 0, 0, 0)
+  conf::record("scalar_plane_error", glGetError());
+  GLfloat p[4] = {9, 9, 9, 9};
+  glGetTexGenfv(GL_S, GL_EYE_PLANE, p);
+  conf::record("scalar_plane0", p[0]);
+  conf::record("scalar_plane1", p[1]);
+  glMatrixMode(GL_MODELVIEW);
+  glTranslatef(1, 2, 3);
+  glScalef(2, 4, 2);
+  const GLfloat pl[4] = {1.5f, -2.7f, 0.25f, 0.5f};
+  glTexGenfv(GL_Q, GL_EYE_PLANE, pl);
+  glTexGenfv(GL_Q, GL_OBJECT_PLANE, pl);
+  glLoadIdentity();
+  GLint pi[4];
+  GLdouble pd[4];
+  glGetTexGeniv(GL_Q, GL_EYE_PLANE, pi);
+  glGetTexGendv(GL_Q, GL_EYE_PLANE, pd);
+  const char* ki[4] = {"eye_plane_i0", "eye_plane_i1", "eye_plane_i2", "eye_plane_i3"};
+  const char* kd[4] = {"eye_plane_d0", "eye_plane_d1", "eye_plane_d2", "eye_plane_d3"};
+  for (int k = 0; k < 4; ++k) {
+    conf::record(ki[k], pi[k]);
+    conf::record(kd[k], pd[k]);
+  }
+  glGetTexGeniv(GL_Q, GL_OBJECT_PLANE, pi);
+  conf::record("object_plane_i1", pi[1]);
+  glGetTexGeniv(GL_S, GL_OBJECT_PLANE + 9, pi);
+  conf::record("bad_pname", glGetError());
+  glActiveTexture(GL_TEXTURE3);
+  glEnable(GL_TEXTURE_GEN_R);
+  GLboolean b = GL_FALSE;
+  glGetBooleanv(GL_TEXTURE_GEN_R, &b);
+  conf::record("unit3_gen_r", b);
+  glActiveTexture(GL_TEXTURE0);
+  conf::record("unit0_gen_r", glIsEnabled(GL_TEXTURE_GEN_R));
+  conf::record("final_error", glGetError());
+}

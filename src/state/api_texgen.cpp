@@ -67,7 +67,7 @@ void setTexGen(GLenum coord, GLenum pname, const float* p) {
 }
 
 // The value of (coord, pname) as up to four floats; false (and INVALID_ENUM) if unknown.
-bool getTexGen(GLenum coord, GLenum pname, float* out, int* n, bool* isEnum) {
+bool getTexGen(GLenum coord, GLenum pname, float* out, int* n) {
   GLC_CONTEXT_OR_RETURN(false);
   GLC_OUTSIDE_BEGIN_END(false);
   const int c = coordIndex(coord);
@@ -76,9 +76,8 @@ bool getTexGen(GLenum coord, GLenum pname, float* out, int* n, bool* isEnum) {
     return false;
   }
   const TexGenCoordState& cs = ctx->st.tex.units[ctx->st.activeTexture].texGen.coord[c];
-  *isEnum = false;
   switch (pname) {
-    case GL_TEXTURE_GEN_MODE: *n = 1; out[0] = float(cs.mode); *isEnum = true; return true;
+    case GL_TEXTURE_GEN_MODE: *n = 1; out[0] = float(cs.mode); return true;
     case GL_OBJECT_PLANE:
     case GL_EYE_PLANE: {
       const Vec4& v = pname == GL_OBJECT_PLANE ? cs.objectPlane : cs.eyePlane;
@@ -119,23 +118,20 @@ GLAPI void GLAPIENTRY glTexGendv(GLenum coord, GLenum pname, const GLdouble* par
 GLAPI void GLAPIENTRY glGetTexGeniv(GLenum coord, GLenum pname, GLint* params) {
   float v[4];
   int n = 0;
-  bool isEnum = false;
-  if (!getTexGen(coord, pname, v, &n, &isEnum) || !params) return;
+  if (!getTexGen(coord, pname, v, &n) || !params) return;
   for (int k = 0; k < n; ++k)  // truncated toward zero (probed); out of range saturates
     params[k] = std::isnan(v[k]) ? 0 : v[k] >= 2147483647.0f ? 2147483647 : v[k] <= -2147483648.0f ? GLint(-2147483647 - 1) : GLint(v[k]);
 }
 GLAPI void GLAPIENTRY glGetTexGenfv(GLenum coord, GLenum pname, GLfloat* params) {
   float v[4];
   int n = 0;
-  bool isEnum = false;
-  if (!getTexGen(coord, pname, v, &n, &isEnum) || !params) return;
+  if (!getTexGen(coord, pname, v, &n) || !params) return;
   for (int k = 0; k < n; ++k) params[k] = v[k];
 }
 GLAPI void GLAPIENTRY glGetTexGendv(GLenum coord, GLenum pname, GLdouble* params) {
   float v[4];
   int n = 0;
-  bool isEnum = false;
-  if (!getTexGen(coord, pname, v, &n, &isEnum) || !params) return;
+  if (!getTexGen(coord, pname, v, &n) || !params) return;
   for (int k = 0; k < n; ++k) params[k] = double(v[k]);
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "GLTestUtil.h"
+#include "state/Context.h"
 #include "texgen/TexGen.h"
 
 namespace {
@@ -452,6 +453,58 @@ TEST_P(TexGenGL, GeneratedCoordinatesGoThroughTheTextureMatrix) {
   glMatrixMode(GL_MODELVIEW);
   quad(0);
   EXPECT_EQ(channel(pixel(48, 8), 0), 130);
+}
+
+TEST_P(TexGenGL, NormalsAreRecordedPerVertexOnlyWhenTexgenNeedsThem) {
+  coordTexture();
+  auto recorded = [] { return gl_compat::Context::current()->batch.normal.size(); };
+  // Object-linear texgen: no normal per vertex.
+  genST(GL_OBJECT_LINEAR);
+  glBegin(GL_TRIANGLES);
+  glNormal3f(1, 0, 0);
+  glVertex2f(0, 0);
+  glVertex2f(1, 0);
+  EXPECT_EQ(recorded(), 0u);
+  glEnd();
+  // A normal map on a unit whose texture is off: not in use, no normals either.
+  glActiveTexture(GL_TEXTURE2);
+  genST(GL_NORMAL_MAP);
+  glActiveTexture(GL_TEXTURE0);
+  glBegin(GL_TRIANGLES);
+  glVertex2f(0, 0);
+  EXPECT_EQ(recorded(), 0u);
+  glEnd();
+  // A normal map on unit 0: one normal per vertex.
+  genST(GL_NORMAL_MAP);
+  glBegin(GL_TRIANGLES);
+  glVertex2f(0, 0);
+  glNormal3f(0, 1, 0);
+  glVertex2f(1, 0);
+  ASSERT_EQ(recorded(), 2u);
+  EXPECT_EQ(gl_compat::Context::current()->batch.normal[1].y, 1.0f);
+  glEnd();
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST_P(TexGenGL, MergedQuadBatchesKeepEachVertexsNormal) {
+  // Two glBegin(GL_QUADS) pairs are merged into one draw (Context::flushBatch): each quad
+  // keeps its own normal. n = (0.25, 0.5, 1) → texel (64, 128); n = (0.75, 0.125, 1) → (192, 32).
+  coordTexture();
+  genST(GL_NORMAL_MAP);
+  const float n[2][2] = {{0.25f, 0.5f}, {0.75f, 0.125f}};
+  for (int k = 0; k < 2; ++k) {
+    const float x0 = k ? 0.0f : -1.0f, x1 = k ? 1.0f : 0.0f;
+    glNormal3f(n[k][0] + 1.0f / 512, n[k][1] + 1.0f / 512, 1);
+    glBegin(GL_QUADS);
+    glVertex2f(x0, -1);
+    glVertex2f(x1, -1);
+    glVertex2f(x1, 1);
+    glVertex2f(x0, 1);
+    glEnd();
+  }
+  EXPECT_EQ(pixel(16, 32), gltest::rgba(64, 128, 77));
+  EXPECT_EQ(pixel(48, 32), gltest::rgba(192, 32, 77));
+  EXPECT_EQ(gltest::stats().draws, 1u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Profiles, TexGenGL, gltest::kProfiles, gltest::profileName);
