@@ -1,17 +1,12 @@
 // src/texture/SampleSimd8.h — llvmpipe's 8-bit ("AoS") filter for 2D REPEAT / CLAMP_TO_EDGE on
-// four SIMD lanes, on packed texels: the four pixels' RGBA8 in one register, the lerps in 16-bit
-// lanes (two pixels per register). Each step computes what the scalar level8 (SampleFilter.h,
-// SampleWrap.h wrapLinear8 / lerp8) computes, bit for bit; SamplerTest checks they agree.
+// four SIMD lanes, on packed texels: the four pixels' RGBA8 in one register, the lerps on all 16
+// channels at once in 16-bit lanes (SampleSimd.h's vector-extension types). Each step computes
+// what the scalar level8 (SampleFilter.h, SampleWrap.h wrapLinear8 / lerp8) computes, bit for
+// bit; SamplerTest checks they agree.
 #pragma once
 #include "texture/SampleSimd.h"
 
 namespace gl_compat::sample::simd {
-
-using DU8 = hn::FixedTag<uint8_t, 16>;
-using DU8H = hn::FixedTag<uint8_t, 8>;
-using DU16 = hn::FixedTag<uint16_t, 8>;
-using DI16 = hn::FixedTag<int16_t, 8>;
-using V16 = hn::Vec<DU16>;
 
 struct Taps8 {
   I4 i0, i1, w;
@@ -50,25 +45,6 @@ HWY_INLINE Taps8 linear8x4(F4 s, int n) {
   return t;
 }
 
-HWY_INLINE void widen(I4 packed, V16& lo, V16& hi) {
-  const auto b = hn::BitCast(DU8(), packed);
-  lo = hn::ZipLower(DU16(), b, hn::Zero(DU8()));
-  hi = hn::ZipUpper(DU16(), b, hn::Zero(DU8()));
-}
-
-// lerp8 in 16-bit lanes with wrap-around arithmetic: the low byte of a + (((b − a)·w + 128) >> 8)
-// computed mod 2^16 is the true result (SampleWrap.h lerp8).
-HWY_INLINE V16 lerp16(V16 a, V16 b, V16 w) {
-  const V16 m = hn::ShiftRight<8>(hn::Add(hn::Mul(hn::Sub(b, a), w), hn::Set(DU16(), uint16_t(128))));
-  return hn::And(hn::Add(a, m), hn::Set(DU16(), uint16_t(255)));
-}
-
-HWY_INLINE I4 narrow(V16 lo, V16 hi) {
-  const auto l = hn::DemoteTo(DU8H(), hn::BitCast(DI16(), lo));
-  const auto h = hn::DemoteTo(DU8H(), hn::BitCast(DI16(), hi));
-  return hn::BitCast(DI(), hn::Combine(DU8(), h, l));
-}
-
 template <WrapClass WC, bool Pot>
 HWY_INLINE I4 packedLinear2D(const LevelView& L, const float (&crd)[3][4]) {
   const F4 s = hn::LoadU(DF(), crd[0]), t = hn::LoadU(DF(), crd[1]);
@@ -103,13 +79,13 @@ HWY_INLINE I4 packed8x2D(const LevelView& L, const float (&crd)[3][4]) {
   }
 }
 
-// The mip blend of two packed levels with one weight for the quad (lerp8 on each channel).
-HWY_INLINE I4 lerpPacked(I4 a, I4 b, int w) {
-  const V16 ws = hn::Set(DU16(), uint16_t(w));
-  V16 a0, a1, b0, b1;
-  widen(a, a0, a1);
-  widen(b, b0, b1);
-  return narrow(lerp16(a0, b0, ws), lerp16(a1, b1, ws));
+// The mip blend of two packed levels with one weight for the quad (lerp8 on each channel, in
+// 16 16-bit lanes as packedLinear2D's).
+HWY_INLINE I4 lerpPacked(I4 p, I4 q, int w) {
+  const VU16x16 a = __builtin_convertvector(bytesOf(p), VU16x16);
+  const VU16x16 b = __builtin_convertvector(bytesOf(q), VU16x16);
+  const VU8x16 r = __builtin_convertvector(a + (((b - a) * uint16_t(w) + 128) >> 8), VU8x16);
+  return I4{reinterpret_cast<decltype(I4().raw)>(r)};
 }
 
 // x/255 for an integer x in 0..255, the quotient's bits without a divide (SampleFilter.h
