@@ -176,12 +176,23 @@ HWY_INLINE Footprint footprint4(const LevelView& L, I4 x0, I4 x1, I4 y0, I4 y1) 
   return f;
 }
 
-// Channel C of each lane's packed RGBA8 texel, zero-extended.
+// Channel C of each lane's packed RGBA8 texel, zero-extended, by shift and mask (ALU ports).
 template <int C>
 HWY_INLINE I4 channel(I4 t) {
   if constexpr (C == 3) return hn::BitCast(DI(), hn::ShiftRight<24>(hn::BitCast(lanes::DU(), t)));
   else if constexpr (C == 0) return hn::And(t, isplat(255));
   else return hn::And(hn::ShiftRight<8 * C>(t), isplat(255));
+}
+
+// The same by one byte shuffle (bytes C, 4 + C, 8 + C, 12 + C to the lanes' low bytes, zeros
+// elsewhere). Measured: faster in the float filter (16 extractions per level), slower in the
+// shuffle-heavy 8-bit path's unpack, which keeps channel().
+template <int C>
+HWY_INLINE I4 channelByShuffle(I4 t) {
+  using DU8 = hn::FixedTag<uint8_t, 16>;
+  constexpr uint8_t Z = 0x80;  // PSHUFB: an index with the top bit set gives 0
+  alignas(16) static constexpr uint8_t kSel[16] = {C, Z, Z, Z, 4 + C, Z, Z, Z, 8 + C, Z, Z, Z, 12 + C, Z, Z, Z};
+  return hn::BitCast(DI(), hn::TableLookupBytesOr0(hn::BitCast(DU8(), t), hn::Load(DU8(), kSel)));
 }
 
 HWY_INLINE F4 lerp4(F4 a, F4 b, F4 w) { return hn::Add(a, hn::Mul(w, hn::Sub(b, a))); }
@@ -193,17 +204,17 @@ HWY_INLINE void levelFloat2DImpl(const LevelView& L, const float (&crd)[3][4], f
   if constexpr (!Linear) {
     const I4 idx = hn::Add(hn::Mul(nearest4<WC>(t, L.h), isplat(L.w)), nearest4<WC>(s, L.w));
     const I4 tx = gather4(L.texels, idx);
-    hn::StoreU(hn::ConvertTo(DF(), channel<0>(tx)), DF(), out[0]);
-    hn::StoreU(hn::ConvertTo(DF(), channel<1>(tx)), DF(), out[1]);
-    hn::StoreU(hn::ConvertTo(DF(), channel<2>(tx)), DF(), out[2]);
-    hn::StoreU(hn::ConvertTo(DF(), channel<3>(tx)), DF(), out[3]);
+    hn::StoreU(hn::ConvertTo(DF(), channelByShuffle<0>(tx)), DF(), out[0]);
+    hn::StoreU(hn::ConvertTo(DF(), channelByShuffle<1>(tx)), DF(), out[1]);
+    hn::StoreU(hn::ConvertTo(DF(), channelByShuffle<2>(tx)), DF(), out[2]);
+    hn::StoreU(hn::ConvertTo(DF(), channelByShuffle<3>(tx)), DF(), out[3]);
   } else {
     const Taps4 x = linear4<WC, Pot>(s, L.w), y = linear4<WC, Pot>(t, L.h);
     const Footprint fp = footprint4(L, x.i0, x.i1, y.i0, y.i1);
     auto ch = [&](auto cTag) {
       constexpr int C = decltype(cTag)::value;
-      const F4 a = lerp4(hn::ConvertTo(DF(), channel<C>(fp.t00)), hn::ConvertTo(DF(), channel<C>(fp.t10)), x.a);
-      const F4 b = lerp4(hn::ConvertTo(DF(), channel<C>(fp.t01)), hn::ConvertTo(DF(), channel<C>(fp.t11)), x.a);
+      const F4 a = lerp4(hn::ConvertTo(DF(), channelByShuffle<C>(fp.t00)), hn::ConvertTo(DF(), channelByShuffle<C>(fp.t10)), x.a);
+      const F4 b = lerp4(hn::ConvertTo(DF(), channelByShuffle<C>(fp.t01)), hn::ConvertTo(DF(), channelByShuffle<C>(fp.t11)), x.a);
       hn::StoreU(lerp4(a, b, y.a), DF(), out[C]);
     };
     ch(std::integral_constant<int, 0>());
