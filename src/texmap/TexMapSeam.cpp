@@ -37,7 +37,14 @@ bool unwrapTriangle(double u[3], const bool use[3]) {
   for (int k = 0; k < 3; ++k)
     if (use[k]) order[n++] = k;
   if (n < 2) return false;
-  std::sort(order, order + n, [&](int a, int b) { return u[a] < u[b]; });
+  // Insertion sort of at most three corners by u (stable, as std::sort is on so few; written out
+  // because GCC 12's -Warray-bounds misreads std::sort on a runtime length under -O2 -g).
+  for (int i = 1; i < n; ++i) {
+    const int v = order[i];
+    int j = i;
+    for (; j > 0 && u[v] < u[order[j - 1]]; --j) order[j] = order[j - 1];
+    order[j] = v;
+  }
   // gaps[i] is the gap after sorted value i (the last one wraps round through 1).
   double gaps[3];
   for (int i = 0; i < n; ++i)
