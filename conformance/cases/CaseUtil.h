@@ -15,6 +15,22 @@ inline void pixelOrtho(int w, int h) {
   glLoadIdentity();
 }
 
+// One byte of a texel pattern: channels ramp over x and y with a per-texel hash, so neighbouring
+// texels differ and every value range appears (z and seed vary it for 3D images and for units).
+inline unsigned char hashedTexelByte(int x, int y, int z, int c, unsigned seed) {
+  unsigned h = unsigned(x) * 73856093u ^ unsigned(y) * 19349663u ^ unsigned(z) * 50331653u ^
+               unsigned(c + 1) * 83492791u ^ seed * 2654435761u;
+  h ^= h >> 13;
+  h *= 0x5bd1e995u;
+  h ^= h >> 15;
+  switch (c) {
+    case 0: return (unsigned char)(x * 32 + 8 + (h & 15));
+    case 1: return (unsigned char)(y * 32 + 8 + ((h >> 4) & 15));
+    case 2: return (unsigned char)(h >> 8);
+    default: return (unsigned char)(24 + ((h >> 16) % 216));
+  }
+}
+
 // Eye z for a window depth d under pixelOrtho (depth range [0, 1]).
 inline float eyeZ(float d) { return 1.0f - 2.0f * d; }
 

@@ -18,20 +18,8 @@ namespace {
 
 using conf::pixelOrtho;
 
-// One byte of an 8×8 texel pattern: channels ramp over x and y with a per-texel hash, so
-// neighbouring texels differ and every value range appears.
-unsigned char texelByte(int x, int y, int c, unsigned seed) {
-  unsigned h = unsigned(x) * 73856093u ^ unsigned(y) * 19349663u ^ unsigned(c + 1) * 83492791u ^ seed * 2654435761u;
-  h ^= h >> 13;
-  h *= 0x5bd1e995u;
-  h ^= h >> 15;
-  switch (c) {
-    case 0: return (unsigned char)(x * 32 + 8 + (h & 15));
-    case 1: return (unsigned char)(y * 32 + 8 + ((h >> 4) & 15));
-    case 2: return (unsigned char)(h >> 8);
-    default: return (unsigned char)(24 + ((h >> 16) % 216));
-  }
-}
+// One byte of an 8×8 texel pattern (CaseUtil.h).
+unsigned char texelByte(int x, int y, int c, unsigned seed) { return conf::hashedTexelByte(x, y, 0, c, seed); }
 
 // Binds a new 8×8 NEAREST texture of `internalFormat` (uploaded as RGBA bytes) to TEXTURE_2D of
 // the active unit, named `name`.

@@ -13,19 +13,7 @@ namespace {
 
 using conf::pixelOrtho;
 
-unsigned char texelByte(int x, int y, int z, int c, unsigned seed) {
-  unsigned h = unsigned(x) * 73856093u ^ unsigned(y) * 19349663u ^ unsigned(z) * 50331653u ^
-               unsigned(c + 1) * 83492791u ^ seed * 2654435761u;
-  h ^= h >> 13;
-  h *= 0x5bd1e995u;
-  h ^= h >> 15;
-  switch (c) {
-    case 0: return (unsigned char)(x * 32 + 8 + (h & 15));
-    case 1: return (unsigned char)(y * 32 + 8 + ((h >> 4) & 15));
-    case 2: return (unsigned char)(h >> 8);
-    default: return (unsigned char)(24 + ((h >> 16) % 216));
-  }
-}
+unsigned char texelByte(int x, int y, int z, int c, unsigned seed) { return conf::hashedTexelByte(x, y, z, c, seed); }
 
 void nearest(GLenum target) {
   glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);

@@ -11,57 +11,11 @@
 #include <initializer_list>
 
 #include "CaseUtil.h"
+#include "TexgenUtil.h"
 
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-
-void texelColor(int x, int y, unsigned char* p) {
-  p[0] = (unsigned char)(x * 16 + 8);
-  p[1] = (unsigned char)(y * 16 + 8);
-  p[2] = (unsigned char)(((x ^ y) & 1) ? 220 : 50);
-  p[3] = 255;
-}
-
-void texture2D() {
-  static unsigned char img[16 * 16 * 4];
-  for (int y = 0; y < 16; ++y)
-    for (int x = 0; x < 16; ++x) texelColor(x, y, &img[(y * 16 + x) * 4]);
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_2D, t);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glEnable(GL_TEXTURE_2D);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-}
-
-void texture3D() {
-  static unsigned char img[8 * 8 * 8 * 4];
-  for (int z = 0; z < 8; ++z)
-    for (int y = 0; y < 8; ++y)
-      for (int x = 0; x < 8; ++x) {
-        unsigned char* p = &img[((z * 8 + y) * 8 + x) * 4];
-        p[0] = (unsigned char)(x * 32 + 16);
-        p[1] = (unsigned char)(y * 32 + 16);
-        p[2] = (unsigned char)(z * 32 + 16);
-        p[3] = 255;
-      }
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_3D, t);
-  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-  glEnable(GL_TEXTURE_3D);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-}
 
 // The generated mode on the coordinates in `coords` (a string of "strq" letters).
 void gen(const char* coords, GLenum mode) {
@@ -145,7 +99,7 @@ void tiltedQuad(float size) {
 // The classic: a tessellated sphere with unit normals, sphere-mapped.
 CONF_CASE(texgen_sphere_tessellated_sphere, "texgen-sphere", 64, 64) {
   camera();
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   gen("st", GL_SPHERE_MAP);
   glTranslatef(0, 0, -3.5f);
   sphere(1.2f, 1, 24, 16);
@@ -154,7 +108,7 @@ CONF_CASE(texgen_sphere_tessellated_sphere, "texgen-sphere", 64, 64) {
 // A torus under a non-uniform scale with NORMALIZE on: unit eye normals.
 CONF_CASE(texgen_sphere_torus_normalize, "texgen-sphere normals", 64, 64) {
   camera();
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   gen("st", GL_SPHERE_MAP);
   glEnable(GL_NORMALIZE);
   glTranslatef(0, 0, -4);
@@ -167,7 +121,7 @@ CONF_CASE(texgen_sphere_torus_normalize, "texgen-sphere normals", 64, 64) {
 // unnormalised normal as the spec (and the reference) say.
 CONF_CASE(texgen_sphere_torus_unnormalized, "texgen-sphere normals", 64, 64) {
   camera();
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   gen("st", GL_SPHERE_MAP);
   glTranslatef(0, 0, -4);
   glRotatef(-55, 1, 0, 0);
@@ -179,7 +133,7 @@ CONF_CASE(texgen_sphere_torus_unnormalized, "texgen-sphere normals", 64, 64) {
 // the patch as much as the normal does.
 CONF_CASE(texgen_sphere_tilted_patch, "texgen-sphere", 64, 64) {
   camera();
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   gen("st", GL_SPHERE_MAP);
   glEnable(GL_NORMALIZE);
   glTranslatef(0.2f, 0, -3);
@@ -191,9 +145,9 @@ CONF_CASE(texgen_sphere_tilted_patch, "texgen-sphere", 64, 64) {
 // texture matrix on the sphere-mapped unit.
 CONF_CASE(texgen_sphere_multitexture_matrix, "texgen-sphere multitexture texture-matrix", 64, 64) {
   camera();
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   glActiveTexture(GL_TEXTURE1);
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   gen("st", GL_SPHERE_MAP);
   glMatrixMode(GL_TEXTURE);
@@ -210,7 +164,7 @@ CONF_CASE(texgen_sphere_multitexture_matrix, "texgen-sphere multitexture texture
 // Sphere map on S only; T from the current coordinate.
 CONF_CASE(texgen_sphere_s_only, "texgen-sphere", 64, 64) {
   camera();
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   gen("s", GL_SPHERE_MAP);
   glTexCoord2f(0, 0.4f);
   glTranslatef(0, 0, -3.5f);
@@ -222,7 +176,7 @@ CONF_CASE(texgen_sphere_s_only, "texgen-sphere", 64, 64) {
 // S, T, R into a 3D texture through the bias matrix, on the sphere.
 CONF_CASE(texgen_reflection_sphere_3d, "texgen-reflection", 64, 64) {
   camera();
-  texture3D();
+  conf::texgenTexture3D(GL_CLAMP_TO_EDGE);
   gen("str", GL_REFLECTION_MAP);
   biasMatrix();
   glTranslatef(0, 0, -3.5f);
@@ -232,7 +186,7 @@ CONF_CASE(texgen_reflection_sphere_3d, "texgen-reflection", 64, 64) {
 // S and T into a 2D texture on the torus, NORMALIZE on.
 CONF_CASE(texgen_reflection_torus_2d, "texgen-reflection normals", 64, 64) {
   camera();
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   gen("st", GL_REFLECTION_MAP);
   biasMatrix();
   glEnable(GL_NORMALIZE);
@@ -244,7 +198,7 @@ CONF_CASE(texgen_reflection_torus_2d, "texgen-reflection normals", 64, 64) {
 // Reflection under a rotated view: the reflection vector is an eye-space one.
 CONF_CASE(texgen_reflection_rotated_view, "texgen-reflection", 64, 64) {
   camera();
-  texture3D();
+  conf::texgenTexture3D(GL_CLAMP_TO_EDGE);
   gen("str", GL_REFLECTION_MAP);
   biasMatrix();
   glTranslatef(0.3f, -0.2f, -3.5f);
@@ -255,7 +209,7 @@ CONF_CASE(texgen_reflection_rotated_view, "texgen-reflection", 64, 64) {
 // Reflection on the tilted patch, S and T only (R keeps the current 0.5).
 CONF_CASE(texgen_reflection_tilted_patch, "texgen-reflection", 64, 64) {
   camera();
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   gen("st", GL_REFLECTION_MAP);
   biasMatrix();
   glEnable(GL_NORMALIZE);
@@ -268,7 +222,7 @@ CONF_CASE(texgen_reflection_tilted_patch, "texgen-reflection", 64, 64) {
 
 CONF_CASE(texgen_normal_sphere_3d, "texgen-normal", 64, 64) {
   camera();
-  texture3D();
+  conf::texgenTexture3D(GL_CLAMP_TO_EDGE);
   gen("str", GL_NORMAL_MAP);
   biasMatrix();
   glTranslatef(0, 0, -3.5f);
@@ -278,7 +232,7 @@ CONF_CASE(texgen_normal_sphere_3d, "texgen-normal", 64, 64) {
 
 CONF_CASE(texgen_normal_torus_2d, "texgen-normal", 64, 64) {
   camera();
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   gen("st", GL_NORMAL_MAP);
   biasMatrix();
   glTranslatef(0, 0, -4);
@@ -289,7 +243,7 @@ CONF_CASE(texgen_normal_torus_2d, "texgen-normal", 64, 64) {
 // Normal map on R only (into a 3D texture), S and T from the current coordinate.
 CONF_CASE(texgen_normal_r_only, "texgen-normal", 64, 64) {
   camera();
-  texture3D();
+  conf::texgenTexture3D(GL_CLAMP_TO_EDGE);
   gen("r", GL_NORMAL_MAP);
   biasMatrix();
   glTexCoord2f(0, 0.2f);
@@ -304,7 +258,7 @@ CONF_CASE(texgen_normal_r_only, "texgen-normal", 64, 64) {
 // object normals; the eye normals (length 2 before the rescale) come back to unit length.
 CONF_CASE(normals_rescale_uniform_scale, "normals texgen-normal", 64, 64) {
   camera();
-  texture3D();
+  conf::texgenTexture3D(GL_CLAMP_TO_EDGE);
   gen("str", GL_NORMAL_MAP);
   biasMatrix();
   glEnable(GL_RESCALE_NORMAL);
@@ -318,7 +272,7 @@ CONF_CASE(normals_rescale_uniform_scale, "normals texgen-normal", 64, 64) {
 // [−1, 1], so the colours saturate at the clamp).
 CONF_CASE(normals_uniform_scale_unrescaled, "normals texgen-normal", 64, 64) {
   camera();
-  texture3D();
+  conf::texgenTexture3D(GL_CLAMP_TO_EDGE);
   gen("str", GL_NORMAL_MAP);
   biasMatrix();
   glTranslatef(0, 0, -3.5f);
@@ -330,7 +284,7 @@ CONF_CASE(normals_uniform_scale_unrescaled, "normals texgen-normal", 64, 64) {
 // RESCALE_NORMAL with sphere mapping under a uniform scale of 2.
 CONF_CASE(normals_rescale_sphere_map, "normals texgen-sphere", 64, 64) {
   camera();
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   gen("st", GL_SPHERE_MAP);
   glEnable(GL_RESCALE_NORMAL);
   glTranslatef(0, 0, -3.5f);
@@ -341,7 +295,7 @@ CONF_CASE(normals_rescale_sphere_map, "normals texgen-sphere", 64, 64) {
 // NORMALIZE under a non-uniform scale, normals of length 3 in object space.
 CONF_CASE(normals_normalize_nonuniform, "normals texgen-normal", 64, 64) {
   camera();
-  texture3D();
+  conf::texgenTexture3D(GL_CLAMP_TO_EDGE);
   gen("str", GL_NORMAL_MAP);
   biasMatrix();
   glEnable(GL_NORMALIZE);
@@ -354,7 +308,7 @@ CONF_CASE(normals_normalize_nonuniform, "normals texgen-normal", 64, 64) {
 // quads, normal-mapped.
 CONF_CASE(normals_integer_types, "normals texgen-normal", 96, 32) {
   conf::pixelOrtho(96, 32);
-  texture2D();
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   gen("st", GL_NORMAL_MAP);
   biasMatrix();
   const float x0[3] = {2, 34, 66};

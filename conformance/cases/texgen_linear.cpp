@@ -10,56 +10,11 @@
 #include <cmath>
 
 #include "CaseUtil.h"
+#include "TexgenUtil.h"
 
 namespace {
 
 using conf::pixelOrtho;
-
-// A 16x16 image whose texels all differ from their neighbours in every channel.
-void texelColor(int x, int y, unsigned char* p) {
-  p[0] = (unsigned char)(x * 16 + 8);
-  p[1] = (unsigned char)(y * 16 + 8);
-  p[2] = (unsigned char)(((x ^ y) & 1) ? 220 : 50);
-  p[3] = 255;
-}
-
-void texture2D(GLenum wrap) {
-  static unsigned char img[16 * 16 * 4];
-  for (int y = 0; y < 16; ++y)
-    for (int x = 0; x < 16; ++x) texelColor(x, y, &img[(y * 16 + x) * 4]);
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_2D, t);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
-  glEnable(GL_TEXTURE_2D);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-}
-
-// 8x8x8, every texel a different colour, LINEAR, REPEAT.
-void texture3D() {
-  static unsigned char img[8 * 8 * 8 * 4];
-  for (int z = 0; z < 8; ++z)
-    for (int y = 0; y < 8; ++y)
-      for (int x = 0; x < 8; ++x) {
-        unsigned char* p = &img[((z * 8 + y) * 8 + x) * 4];
-        p[0] = (unsigned char)(x * 32 + 16);
-        p[1] = (unsigned char)(y * 32 + 16);
-        p[2] = (unsigned char)(z * 32 + 16);
-        p[3] = 255;
-      }
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_3D, t);
-  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glEnable(GL_TEXTURE_3D);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-}
 
 void gen(GLenum coord, GLenum mode, GLenum planeName, float a, float b, float c, float d) {
   const GLfloat p[4] = {a, b, c, d};
@@ -146,7 +101,7 @@ void floorAndWall() {
 // Planes with both slopes and offsets on S and T over a screen-aligned quad, REPEAT.
 CONF_CASE(texgen_object_st_planes, "texgen-object", 64, 64) {
   pixelOrtho(64, 64);
-  texture2D(GL_REPEAT);
+  conf::texgenTexture2D(GL_REPEAT);
   gen(GL_S, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 1.0f / 28, 0.004f, 0, 0.1f);
   gen(GL_T, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, -0.01f, 1.0f / 22, 0, 0.3f);
   grid(3, 3, 61, 61, 0, 1);
@@ -159,7 +114,7 @@ CONF_CASE(texgen_object_st_planes, "texgen-object", 64, 64) {
 // stick to the model (the modelview does not enter OBJECT_LINEAR).
 CONF_CASE(texgen_object_rotating_model, "texgen-object", 96, 64) {
   camera();
-  texture2D(GL_REPEAT);
+  conf::texgenTexture2D(GL_REPEAT);
   gen(GL_S, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 0.5f, 0, 0.25f, 0.5f);
   gen(GL_T, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 0, 0.5f, -0.25f, 0.5f);
   const float angle[3] = {10, 55, 130};
@@ -175,7 +130,7 @@ CONF_CASE(texgen_object_rotating_model, "texgen-object", 96, 64) {
 // S, T and R from object planes into a 3D texture: a slanted quad slices the volume.
 CONF_CASE(texgen_object_str_3d, "texgen-object", 64, 64) {
   camera();
-  texture3D();
+  conf::texgenTexture3D(GL_REPEAT);
   gen(GL_S, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 0.4f, 0, 0, 0.5f);
   gen(GL_T, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 0, 0.4f, 0, 0.5f);
   gen(GL_R, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 0.1f, 0.15f, 0.5f, 0.5f);
@@ -188,7 +143,7 @@ CONF_CASE(texgen_object_str_3d, "texgen-object", 64, 64) {
 // bends the texture.
 CONF_CASE(texgen_object_q_plane, "texgen-object projective", 64, 64) {
   pixelOrtho(64, 64);
-  texture2D(GL_REPEAT);
+  conf::texgenTexture2D(GL_REPEAT);
   gen(GL_S, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 1.0f / 20, 0, 0, 0);
   gen(GL_T, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 0, 1.0f / 20, 0, 0);
   gen(GL_Q, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 0.03f, 0.01f, 0, 0.7f);
@@ -198,7 +153,7 @@ CONF_CASE(texgen_object_q_plane, "texgen-object projective", 64, 64) {
 // Generated coordinates go through the texture matrix (rotate about the centre, scale).
 CONF_CASE(texgen_object_texture_matrix, "texgen-object texture-matrix", 64, 64) {
   pixelOrtho(64, 64);
-  texture2D(GL_REPEAT);
+  conf::texgenTexture2D(GL_REPEAT);
   gen(GL_S, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 1.0f / 64, 0, 0, 0);
   gen(GL_T, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 0, 1.0f / 64, 0, 0);
   glMatrixMode(GL_TEXTURE);
@@ -216,7 +171,7 @@ CONF_CASE(texgen_object_texture_matrix, "texgen-object texture-matrix", 64, 64) 
 // perspective: the pattern follows eye space, not the object.
 CONF_CASE(texgen_eye_st_perspective, "texgen-eye", 64, 64) {
   camera();
-  texture2D(GL_REPEAT);
+  conf::texgenTexture2D(GL_REPEAT);
   gen(GL_S, GL_EYE_LINEAR, GL_EYE_PLANE, 0.5f, 0, 0, 0.5f);
   gen(GL_T, GL_EYE_LINEAR, GL_EYE_PLANE, 0, 0.5f, 0.1f, 0.5f);
   glTranslatef(0, 0, -4);
@@ -229,7 +184,7 @@ CONF_CASE(texgen_eye_st_perspective, "texgen-eye", 64, 64) {
 // drawn under another; the stored planes are recorded as the reference reads them back.
 CONF_CASE(texgen_eye_planes_two_modelviews, "texgen-eye", 64, 64) {
   camera();
-  texture2D(GL_REPEAT);
+  conf::texgenTexture2D(GL_REPEAT);
   glTranslatef(0.3f, -0.2f, -2);
   glRotatef(30, 0, 0, 1);
   glScalef(1.5f, 1.5f, 1.5f);
@@ -247,7 +202,7 @@ CONF_CASE(texgen_eye_planes_two_modelviews, "texgen-eye", 64, 64) {
 // S, T, R from eye planes into a 3D texture, Q from an eye plane as well.
 CONF_CASE(texgen_eye_strq_3d, "texgen-eye projective", 64, 64) {
   camera();
-  texture3D();
+  conf::texgenTexture3D(GL_REPEAT);
   gen(GL_S, GL_EYE_LINEAR, GL_EYE_PLANE, 0.3f, 0, 0, 0.5f);
   gen(GL_T, GL_EYE_LINEAR, GL_EYE_PLANE, 0, 0.3f, 0, 0.5f);
   gen(GL_R, GL_EYE_LINEAR, GL_EYE_PLANE, 0, 0, 0.25f, 1.5f);
@@ -260,11 +215,11 @@ CONF_CASE(texgen_eye_strq_3d, "texgen-eye projective", 64, 64) {
 // Two units: unit 0 EYE_LINEAR on one texture, unit 1 OBJECT_LINEAR on another, modulated.
 CONF_CASE(texgen_eye_object_multitexture, "texgen-eye texgen-object multitexture", 64, 64) {
   camera();
-  texture2D(GL_REPEAT);
+  conf::texgenTexture2D(GL_REPEAT);
   gen(GL_S, GL_EYE_LINEAR, GL_EYE_PLANE, 0.4f, 0, 0, 0.5f);
   gen(GL_T, GL_EYE_LINEAR, GL_EYE_PLANE, 0, 0.4f, 0, 0.5f);
   glActiveTexture(GL_TEXTURE1);
-  texture2D(GL_REPEAT);
+  conf::texgenTexture2D(GL_REPEAT);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   gen(GL_S, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 0, 0.7f, 0, 0.2f);
   gen(GL_T, GL_OBJECT_LINEAR, GL_OBJECT_PLANE, 0.7f, 0, 0, 0.6f);
@@ -278,7 +233,7 @@ CONF_CASE(texgen_eye_object_multitexture, "texgen-eye texgen-object multitexture
 // current value), on a unit with no glTexCoord for S.
 CONF_CASE(texgen_eye_s_only, "texgen-eye", 64, 64) {
   pixelOrtho(64, 64);
-  texture2D(GL_REPEAT);
+  conf::texgenTexture2D(GL_REPEAT);
   gen(GL_S, GL_EYE_LINEAR, GL_EYE_PLANE, 1.0f / 30, 1.0f / 90, 0, 0);
   glBegin(GL_QUADS);
   glTexCoord2f(9, 0.1f); glVertex2f(3, 3);
@@ -295,7 +250,7 @@ CONF_CASE(texgen_eye_s_only, "texgen-eye", 64, 64) {
 // a floor and a wall; q is divided per fragment.
 CONF_CASE(texgen_projector_floor_wall, "projective texgen-eye", 96, 96) {
   camera();
-  texture2D(GL_CLAMP_TO_EDGE);
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   cameraView();
   eyeIdentityPlanes();
   projectorMatrix(1.5f, 3, 3, 0, 0.5f, -1);
@@ -306,7 +261,7 @@ CONF_CASE(texgen_projector_floor_wall, "projective texgen-eye", 96, 96) {
 // inverse view folded into the texture matrix instead: the same projection, other arithmetic.
 CONF_CASE(texgen_projector_inverse_view, "projective texgen-eye texture-matrix", 96, 96) {
   camera();
-  texture2D(GL_CLAMP_TO_EDGE);
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   eyeIdentityPlanes();
   projectorMatrix(-1.5f, 2.5f, 3, 0.5f, 0.5f, -1);
   glMatrixMode(GL_TEXTURE);
@@ -320,7 +275,7 @@ CONF_CASE(texgen_projector_inverse_view, "projective texgen-eye texture-matrix",
 // A floor that runs through the camera's near plane: the clipper lerps the generated (s,t,r,q).
 CONF_CASE(texgen_projector_clipped, "projective texgen-eye clip", 64, 64) {
   camera();
-  texture2D(GL_REPEAT);
+  conf::texgenTexture2D(GL_REPEAT);
   glLoadIdentity();
   glTranslatef(0, -0.8f, 0);
   eyeIdentityPlanes();
@@ -333,9 +288,9 @@ CONF_CASE(texgen_projector_clipped, "projective texgen-eye clip", 64, 64) {
 // (EYE_LINEAR STRQ), modulated.
 CONF_CASE(texgen_projector_multitexture, "projective texgen-eye multitexture", 64, 64) {
   camera();
-  texture2D(GL_REPEAT);
+  conf::texgenTexture2D(GL_REPEAT);
   glActiveTexture(GL_TEXTURE1);
-  texture2D(GL_CLAMP_TO_EDGE);
+  conf::texgenTexture2D(GL_CLAMP_TO_EDGE);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   cameraView();
   eyeIdentityPlanes();

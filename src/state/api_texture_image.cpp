@@ -221,34 +221,33 @@ void texSubImage(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z
 
 // Reads the w x h rectangle at (x, y) of the colour (or depth) buffer into an RGBA8 (or
 // float) array, row 0 at the bottom; pixels outside the framebuffer read 0 (undefined, §4.3.2).
-std::vector<uint8_t> readColorRect(const Framebuffer& fb, int x, int y, int w, int h) {
-  std::vector<uint8_t> out(size_t(w) * size_t(h) * 4, 0);
+// Calls f(out index, framebuffer index) for each pixel of the rectangle inside the framebuffer.
+template <class F>
+void forEachInside(const Framebuffer& fb, int x, int y, int w, int h, F f) {
   for (int j = 0; j < h; ++j) {
     const long long fy = (long long)y + j;
     if (fy < 0 || fy >= fb.height) continue;
     for (int i = 0; i < w; ++i) {
       const long long fx = (long long)x + i;
       if (fx < 0 || fx >= fb.width) continue;
-      std::memcpy(&out[(size_t(j) * size_t(w) + size_t(i)) * 4], &fb.color[size_t(fy) * size_t(fb.width) + size_t(fx)], 4);
+      f(size_t(j) * size_t(w) + size_t(i), size_t(fy) * size_t(fb.width) + size_t(fx));
     }
   }
+}
+
+std::vector<uint8_t> readColorRect(const Framebuffer& fb, int x, int y, int w, int h) {
+  std::vector<uint8_t> out(size_t(w) * size_t(h) * 4, 0);
+  forEachInside(fb, x, y, w, h, [&](size_t o, size_t idx) { std::memcpy(&out[o * 4], &fb.color[idx], 4); });
   return out;
 }
 
 std::vector<float> readDepthRect(const Framebuffer& fb, int x, int y, int w, int h) {
   std::vector<float> out(size_t(w) * size_t(h), 0.0f);
   const double m = double(fb.depthMax());
-  for (int j = 0; j < h; ++j) {
-    const long long fy = (long long)y + j;
-    if (fy < 0 || fy >= fb.height) continue;
-    for (int i = 0; i < w; ++i) {
-      const long long fx = (long long)x + i;
-      if (fx < 0 || fx >= fb.width) continue;
-      const size_t idx = size_t(fy) * size_t(fb.width) + size_t(fx);
-      const uint32_t z = fb.depthBits == 16 ? fb.depth16[idx] : fb.depth32[idx];
-      out[size_t(j) * size_t(w) + size_t(i)] = float(double(z) / m);
-    }
-  }
+  forEachInside(fb, x, y, w, h, [&](size_t o, size_t idx) {
+    const uint32_t z = fb.depthBits == 16 ? fb.depth16[idx] : fb.depth32[idx];
+    out[o] = float(double(z) / m);
+  });
   return out;
 }
 
