@@ -138,7 +138,7 @@ void Context::validate() {
 }
 
 // Texture units (GL 1.5 §3.8.15–3.8.16): for each unit its enabled target of highest priority
-// (3D > 2D > 1D; cube maps come with the texgen issue), the object bound to it, and whether
+// (cube map > 3D > 2D > 1D), the object bound to it, and whether
 // that object is complete; then each usable unit's environment program for the texture's base
 // format. Returns the mask of units that texture the draw.
 uint8_t Context::validateTextures(bool llvmpipe) {
@@ -146,9 +146,12 @@ uint8_t Context::validateTextures(bool llvmpipe) {
   uint8_t usable = 0;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     const TextureUnitState& unit = st.tex.units[u];
-    const uint8_t en = unit.enabled & uint8_t((1u << kTex1D) | (1u << kTex2D) | (1u << kTex3D));
+    const uint8_t en = unit.enabled;
     if (!en) continue;
-    const int target = (en & (1u << kTex3D)) ? kTex3D : (en & (1u << kTex2D)) ? kTex2D : kTex1D;
+    const int target = (en & (1u << kTexCube)) ? kTexCube
+                       : (en & (1u << kTex3D)) ? kTex3D
+                       : (en & (1u << kTex2D)) ? kTex2D
+                                               : kTex1D;
     // The reference rasterizes y down in the llvmpipe profile (raster/Raster.h), which decides
     // the quad's derivative lanes (texture/SamplerView.h).
     if (buildSamplerView(*unit.bound[target], unit.env.lodBias, llvmpipe, llvmpipe, &tu.view[u]))

@@ -29,7 +29,7 @@ struct TextureUnitState {
 struct TextureState {
   TextureState() {
     for (int t = 0; t < kTexTargetCount; ++t) {
-      defaults[t].target = TexTarget(t);
+      defaults[t].setTarget(TexTarget(t));
       for (auto& u : units) u.bound[t] = &defaults[t];
     }
   }
@@ -45,10 +45,11 @@ struct TextureState {
   std::array<TextureUnitState, kTextureUnits> units;
   GLuint clientActive = 0;  // GL_TEXTURE0 + this
   PixelTransfer transfer;
-  // Proxy images (§3.8.1): only their level parameters exist. One object per proxy target.
-  std::array<TextureObject, 3> proxies = [] {
-    std::array<TextureObject, 3> p{};
-    for (int t = 0; t < 3; ++t) p[t].target = TexTarget(t);
+  // Proxy images (§3.8.1): only their level parameters exist. One object per proxy target
+  // (indexed by TexTarget; the cube map proxy keeps its images as face 0).
+  std::array<TextureObject, kTexTargetCount> proxies = [] {
+    std::array<TextureObject, kTexTargetCount> p{};
+    for (int t = 0; t < kTexTargetCount; ++t) p[t].setTarget(TexTarget(t));
     return p;
   }();
 };

@@ -71,6 +71,8 @@ bool query(Context& c, GLenum pname, GetValue& out) {
     case GL_TEXTURE_BINDING_3D: out.set(I, {double(s.tex.units[s.activeTexture].bound[kTex3D]->name)}); return true;
     case GL_MAX_TEXTURE_SIZE: out.set(I, {kMaxTextureSize}); return true;
     case GL_MAX_3D_TEXTURE_SIZE: out.set(I, {kMax3DTextureSize}); return true;
+    case GL_TEXTURE_BINDING_CUBE_MAP: out.set(I, {double(s.tex.units[s.activeTexture].bound[kTexCube]->name)}); return true;
+    case GL_MAX_CUBE_MAP_TEXTURE_SIZE: out.set(I, {kMaxCubeMapTextureSize}); return true;
     case GL_MAX_TEXTURE_LOD_BIAS: out.set(F, {kMaxTextureLodBias}); return true;
     case GL_NUM_COMPRESSED_TEXTURE_FORMATS: out.set(I, {0}); return true;
     case GL_COMPRESSED_TEXTURE_FORMATS: out.set(I, {}); return true;

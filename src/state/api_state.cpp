@@ -33,13 +33,13 @@ GLboolean* capabilityFlag(Context& c, GLenum cap, uint32_t* dirty) {
   }
 }
 
-// The TexTarget bit of a texture enable (GL_TEXTURE_1D/2D/3D), or -1. Cube maps come with the
-// texgen issue and are still reported as missing.
+// The TexTarget bit of a texture enable (GL_TEXTURE_1D/2D/3D/CUBE_MAP), or -1.
 int textureTargetBit(GLenum cap) {
   switch (cap) {
     case GL_TEXTURE_1D: return kTex1D;
     case GL_TEXTURE_2D: return kTex2D;
     case GL_TEXTURE_3D: return kTex3D;
+    case GL_TEXTURE_CUBE_MAP: return kTexCube;
     default: return -1;
   }
 }
@@ -51,7 +51,6 @@ const char* missingCapabilityName(GLenum cap) {
     case GL_LIGHTING: return "GL_LIGHTING";
     case GL_COLOR_MATERIAL: return "GL_COLOR_MATERIAL";
     case GL_FOG: return "GL_FOG";
-    case GL_TEXTURE_CUBE_MAP: return "GL_TEXTURE_CUBE_MAP";
     case GL_ALPHA_TEST: return "GL_ALPHA_TEST";
     case GL_STENCIL_TEST: return "GL_STENCIL_TEST";
     case GL_BLEND: return "GL_BLEND";

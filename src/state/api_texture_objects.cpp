@@ -77,7 +77,7 @@ GLAPI void GLAPIENTRY glBindTexture(GLenum target, GLuint texture) {
     // First bind creates the object with this target (unused names are accepted, GL 1.5).
     auto made = std::make_unique<TextureObject>();
     made->name = texture;
-    made->target = TexTarget(slot);
+    made->setTarget(TexTarget(slot));
     obj = made.get();
     t.objects[texture] = std::move(made);
     t.generated.erase(texture);

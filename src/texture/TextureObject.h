@@ -16,6 +16,7 @@
 #pragma once
 #include <GL/gl.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -31,8 +32,12 @@ inline constexpr int kMaxTextureLevels = 15;
 inline constexpr int kMax3DTextureLevels = 12;
 inline constexpr float kMaxTextureLodBias = 16.0f;
 
-// Binding slots per unit. Cube maps belong to the texgen issue; the slot is reserved so
-// names bound as cube maps keep their target.
+// Cube maps (GL 1.5 §3.8.1, §3.8.6): six square faces, each its own mip chain, in the order of
+// the face targets (+X, −X, +Y, −Y, +Z, −Z = TEXTURE_CUBE_MAP_POSITIVE_X + face).
+inline constexpr int kCubeFaces = 6;
+inline constexpr int kMaxCubeMapTextureSize = 16384;
+
+// Binding slots per unit.
 enum TexTarget : uint8_t { kTex1D = 0, kTex2D = 1, kTex3D = 2, kTexCube = 3, kTexTargetCount = 4 };
 
 struct SamplerParams {  // Table 6.19 defaults
@@ -63,7 +68,18 @@ struct TextureObject {
   TexTarget target = kTex2D;
   SamplerParams sampler;
   float priority = 1.0f;
+  // Level images, face-major: image(face, level) = levels[face * kMaxTextureLevels + level];
+  // one face unless the object is a cube map.
   std::vector<TexImage> levels = std::vector<TexImage>(kMaxTextureLevels);
+
+  void setTarget(TexTarget t) {
+    target = t;
+    levels.resize(size_t(kMaxTextureLevels) * (t == kTexCube ? kCubeFaces : 1));
+  }
+  TexImage& image(int face, int level) { return levels[size_t(face) * kMaxTextureLevels + size_t(level)]; }
+  const TexImage& image(int face, int level) const {
+    return levels[size_t(face) * kMaxTextureLevels + size_t(level)];
+  }
 };
 
 }  // namespace gl_compat
