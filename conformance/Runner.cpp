@@ -100,7 +100,9 @@ bool hasTextureTag(const std::string& tags) {
                                       "teximage-update", "pixel-store", "border", "npot",
                                       "reduced-precision", "depth-texture", "texgen-object",
                                       "texgen-eye", "texgen-sphere", "texgen-reflection",
-                                      "texgen-normal", "normals"};
+                                      "texgen-normal", "normals", "cube-map",
+                                      // issue 6: "same tolerance bar as the texturing issue"
+                                      "lighting", "spot", "two-side", "color-material"};
   std::istringstream in(tags);
   for (std::string t; in >> t;)
     for (const char* k : kTags)
