@@ -38,8 +38,12 @@ typedef struct GLCompatStats {
   unsigned long long mipQuads;           /* quads x units that read a level other than the base */
   unsigned long long llvmpipeDraws;      /* draws rendered in the llvmpipe profile (the rest: exact) */
   unsigned long long texGenVertices;     /* vertices x texture units with a generated coordinate */
-  unsigned long long eyePositionVertices;/* vertices whose eye position texgen computed */
-  unsigned long long eyeNormalVertices;  /* vertices whose eye-space normal texgen computed */
+  unsigned long long eyePositionVertices;/* vertices whose eye position texgen or lighting computed */
+  unsigned long long eyeNormalVertices;  /* vertices whose eye-space normal texgen or lighting computed */
+  unsigned long long litVertices;        /* vertices lit (GL_LIGHTING) */
+  unsigned long long litFastVertices;    /* lit vertices that took the cheap path: directional
+                                            lights without spot cone, shininess 0 */
+  unsigned long long lightTerms;         /* vertices x enabled lights x lit faces evaluated */
 } GLCompatStats;
 GLAPI void GLAPIENTRY gl_compatGetStats(GLCompatStats* out);
 GLAPI void GLAPIENTRY gl_compatResetStats(void);

@@ -116,6 +116,15 @@ void Context::validate() {
     vs.needEye |= vs.texGen[u].needsEye();
     vs.needNormal |= vs.texGen[u].needsNormal();
   }
+  // Lighting (§2.14, lighting/Lighting.h): off costs nothing past this flag.
+  vs.lighting = st.light.lighting != GL_FALSE;
+  if (vs.lighting) {
+    vs.light = buildLighting(st.light, llvmpipe);
+    vs.needEye |= vs.light.needEye;
+    vs.needNormal = true;
+    if (vs.light.separateSpecular)
+      reportMissingOnce("GL_SEPARATE_SPECULAR_COLOR colour sum after texturing");
+  }
   if (vs.needNormal) vs.normalTransform = buildNormalTransform(vs.modelview, st.normalize, st.rescaleNormal);
   rs.key = key;
   rs.fb = &fb;
@@ -138,24 +147,26 @@ void Context::validate() {
 }
 
 // Texture units (GL 1.5 §3.8.15–3.8.16): for each unit its enabled target of highest priority
-// (cube map > 3D > 2D > 1D), the object bound to it, and whether
-// that object is complete; then each usable unit's environment program for the texture's base
-// format. Returns the mask of units that texture the draw.
+// (cube map > 3D > 2D > 1D) whose object is complete — an incomplete one passes to the next
+// enabled target, as the reference does (probed: an incomplete cube map with a complete 2D
+// texture enabled samples the 2D texture) — and then each usable unit's environment program for
+// the texture's base format. Returns the mask of units that texture the draw.
 uint8_t Context::validateTextures(bool llvmpipe) {
   TextureUniforms& tu = rasterState.tex;
   uint8_t usable = 0;
+  static constexpr int kPriority[] = {kTexCube, kTex3D, kTex2D, kTex1D};
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     const TextureUnitState& unit = st.tex.units[u];
-    const uint8_t en = unit.enabled;
-    if (!en) continue;
-    const int target = (en & (1u << kTexCube)) ? kTexCube
-                       : (en & (1u << kTex3D)) ? kTex3D
-                       : (en & (1u << kTex2D)) ? kTex2D
-                                               : kTex1D;
-    // The reference rasterizes y down in the llvmpipe profile (raster/Raster.h), which decides
-    // the quad's derivative lanes (texture/SamplerView.h).
-    if (buildSamplerView(*unit.bound[target], unit.env.lodBias, llvmpipe, llvmpipe, &tu.view[u]))
-      usable |= uint8_t(1u << u);
+    if (!unit.enabled) continue;
+    for (const int target : kPriority) {
+      if (!((unit.enabled >> target) & 1u)) continue;
+      // The reference rasterizes y down in the llvmpipe profile (raster/Raster.h), which decides
+      // the quad's derivative lanes (texture/SamplerView.h).
+      if (buildSamplerView(*unit.bound[target], unit.env.lodBias, llvmpipe, llvmpipe, &tu.view[u])) {
+        usable |= uint8_t(1u << u);
+        break;
+      }
+    }
   }
   for (unsigned m = usable; m; m &= m - 1) {
     const int u = __builtin_ctz(m);

@@ -27,7 +27,7 @@ class Context {
   void markDirty(uint32_t bits) { dirty |= bits; }
 
   // Starts the batch of a glBegin: records texture coordinates for the units in use, and
-  // normals when texgen needs them.
+  // normals when lighting or texgen needs them.
   void beginBatch(GLenum mode) {
     batch.clear();
     batch.mode = mode;
@@ -35,7 +35,7 @@ class Context {
     for (int u = 0; u < kMaxTextureUnits; ++u)
       if (st.tex.units[u].enabled) batch.texUnits = u + 1;
     // Normals per vertex only when a unit in use generates a coordinate from them.
-    batch.hasNormals = false;
+    batch.hasNormals = st.light.lighting != GL_FALSE;
     for (int u = 0; u < batch.texUnits; ++u)
       if (st.tex.units[u].enabled && st.tex.units[u].texGen.needsNormals()) batch.hasNormals = true;
   }

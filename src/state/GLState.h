@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "state/LightingState.h"
 #include "state/Math.h"
 #include "state/TextureState.h"
 
@@ -30,6 +31,7 @@ enum DirtyBits : uint32_t {
   kDirtyFragment = 1u << 2,   // depth, scissor, colour mask
   kDirtyBuffer = 1u << 3,     // framebuffer bound or resized
   kDirtyTexture = 1u << 4,    // texture objects, images, parameters, bindings (TextureState.h)
+  kDirtyLighting = 1u << 5,   // lights, light model, materials, colour material (LightingState.h)
   kDirtyAll = 0xffffffffu,
 };
 
@@ -110,6 +112,9 @@ struct GLState {
          hintTextureCompression = GL_DONT_CARE;
 
   CurrentValues current;
+
+  // Lighting (Tables 6.10–6.12): state/LightingState.h
+  LightingState light;
 
   // Texture objects, units and bindings (Tables 6.19–6.21): state/TextureState.h
   TextureState tex;

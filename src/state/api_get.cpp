@@ -12,7 +12,10 @@ using namespace gl_compat;
 
 namespace {
 
-enum class Kind { Bool, Int, Float, Normalized };  // Normalized: [0,1]/[-1,1] values (§6.1.2)
+// Normalized: [0,1]/[-1,1] values (§6.1.2). Color: an unclamped lighting colour, read as an
+// integer the reference's way, (GLint)(2147483647 * c) truncated with INT_MIN when it overflows
+// (probed: GL_LIGHT_MODEL_AMBIENT 2.0 reads INT_MIN).
+enum class Kind { Bool, Int, Float, Normalized, Color };
 
 struct GetValue {
   Kind kind = Kind::Int;
@@ -129,6 +132,18 @@ bool query(Context& c, GLenum pname, GetValue& out) {
       return true;
     }
     case GL_EDGE_FLAG: out.set(B, {double(s.current.edgeFlag)}); return true;
+    // Lighting (Table 6.10; state/LightingState.h)
+    case GL_LIGHT_MODEL_AMBIENT: {
+      const Vec4& a = s.light.modelAmbient;
+      out.set(Kind::Color, {a.r, a.g, a.b, a.a});
+      return true;
+    }
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: out.set(B, {double(s.light.localViewer)}); return true;
+    case GL_LIGHT_MODEL_TWO_SIDE: out.set(B, {double(s.light.twoSide)}); return true;
+    case GL_LIGHT_MODEL_COLOR_CONTROL: out.set(I, {double(s.light.colorControl)}); return true;
+    case GL_COLOR_MATERIAL_FACE: out.set(I, {double(s.light.colorMaterialFace)}); return true;
+    case GL_COLOR_MATERIAL_PARAMETER: out.set(I, {double(s.light.colorMaterialMode)}); return true;
+    case GL_MAX_LIGHTS: out.set(I, {kMaxLights}); return true;
     case GL_PERSPECTIVE_CORRECTION_HINT: out.set(I, {double(s.hintPerspective)}); return true;
     case GL_POINT_SMOOTH_HINT: out.set(I, {double(s.hintPointSmooth)}); return true;
     case GL_LINE_SMOOTH_HINT: out.set(I, {double(s.hintLineSmooth)}); return true;
@@ -253,6 +268,9 @@ GLAPI void GLAPIENTRY glGetIntegerv(GLenum pname, GLint* params) {
       // §6.1.2 maps [-1,1] linearly onto the integer range; the reference truncates
       // 2147483647 * v, so 0 reads 0 and 1 reads 2147483647.
       params[i] = GLint(std::clamp(std::trunc(2147483647.0 * v.v[i]), -2147483647.0, 2147483647.0));
+    } else if (v.kind == Kind::Color) {
+      const double c = 2147483647.0 * double(float(v.v[i]));
+      params[i] = (c > -2147483649.0 && c < 2147483648.0) ? GLint(c) : GLint(-2147483647 - 1);
     } else if (v.kind == Kind::Float) {
       params[i] = GLint(std::clamp(std::round(v.v[i]), -2147483648.0, 2147483647.0));
     } else {

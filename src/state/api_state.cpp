@@ -29,8 +29,15 @@ GLboolean* capabilityFlag(Context& c, GLenum cap, uint32_t* dirty) {
     case GL_POINT_SMOOTH: return &s.pointSmooth;
     case GL_LINE_SMOOTH: return &s.lineSmooth;
     case GL_POLYGON_SMOOTH: return &s.polygonSmooth;
-    default: return nullptr;
+    case GL_LIGHTING: *dirty = kDirtyLighting; return &s.light.lighting;
+    case GL_COLOR_MATERIAL: *dirty = kDirtyLighting; return &s.light.colorMaterial;
+    default: break;
   }
+  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) {
+    *dirty = kDirtyLighting;
+    return &s.light.lightEnabled[cap - GL_LIGHT0];
+  }
+  return nullptr;
 }
 
 // The TexTarget bit of a texture enable (GL_TEXTURE_1D/2D/3D/CUBE_MAP), or -1.
@@ -48,8 +55,6 @@ int textureTargetBit(GLenum cap) {
 // one reports it (GL_INVALID_OPERATION + one line on stderr) instead of GL_INVALID_ENUM.
 const char* missingCapabilityName(GLenum cap) {
   switch (cap) {
-    case GL_LIGHTING: return "GL_LIGHTING";
-    case GL_COLOR_MATERIAL: return "GL_COLOR_MATERIAL";
     case GL_FOG: return "GL_FOG";
     case GL_ALPHA_TEST: return "GL_ALPHA_TEST";
     case GL_STENCIL_TEST: return "GL_STENCIL_TEST";
@@ -70,7 +75,6 @@ const char* missingCapabilityName(GLenum cap) {
     case GL_MINMAX: return "GL_MINMAX";
     default: break;
   }
-  if (cap >= GL_LIGHT0 && cap <= GL_LIGHT7) return "GL_LIGHTi";
   if ((cap >= GL_MAP1_COLOR_4 && cap <= GL_MAP1_VERTEX_4) || (cap >= GL_MAP2_COLOR_4 && cap <= GL_MAP2_VERTEX_4))
     return "evaluator maps (GL_MAP1_*/GL_MAP2_*)";
   return nullptr;
@@ -102,6 +106,9 @@ void setCapability(GLenum cap, GLboolean on) {
   uint32_t dirty = 0;
   if (GLboolean* flag = capabilityFlag(*ctx, cap, &dirty)) {
     *flag = on;
+    // Enabling colour material copies the current colour into the tracked terms at once
+    // (§2.14.3; probed on the reference).
+    if (cap == GL_COLOR_MATERIAL && on) ctx->st.light.trackColor(ctx->st.current.color);
     return ctx->markDirty(dirty);
   }
   if (const char* name = missingCapabilityName(cap)) {

@@ -18,7 +18,12 @@ inline void vertex4f(float x, float y, float z, float w) {
   }
 }
 inline void color4f(float r, float g, float b, float a) {
-  if (Context* ctx = Context::current()) ctx->st.current.color = Vec4(r, g, b, a);
+  if (Context* ctx = Context::current()) {
+    ctx->st.current.color = Vec4(r, g, b, a);
+    // COLOR_MATERIAL: the tracked material terms follow the colour (§2.14.3); the vertex
+    // stage lights each vertex with its own colour, so no revalidation is needed.
+    if (ctx->st.light.colorMaterial) ctx->st.light.trackColor(ctx->st.current.color);
+  }
 }
 inline void texCoord4f(int unit, float s, float t, float r, float q) {
   if (Context* ctx = Context::current()) ctx->st.current.texCoord[unit] = Vec4(s, t, r, q);

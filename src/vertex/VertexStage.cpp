@@ -1,5 +1,5 @@
-// src/vertex/VertexStage.cpp — transform, clip, divide, viewport and assembly (GL 1.5
-// §2.10–2.13, SPEC_NOTES 5.5–5.7).
+// src/vertex/VertexStage.cpp — transform, lighting, clip, divide, viewport and assembly (GL 1.5
+// §2.10–2.14, SPEC_NOTES 5.5–5.7), and two-sided lighting's colour choice per triangle.
 #include "vertex/VertexStage.h"
 
 #include <cmath>
@@ -18,6 +18,7 @@ struct ClipVertex {
   Vec4 clip;
   float dist[kMaxPlanes];
   float color[4];
+  float back[4];           // the back colour (VertexState::light.twoSide only)
   Vec4 tex[kMaxTexUnits];  // units of VertexState::texUnits only
   bool generated;  // made by the clipper (VertexState::llvmpipeArithmetic); no initialiser:
                    // the clipper's vertex arrays stay trivially constructed
@@ -97,23 +98,28 @@ struct Assembler {
           cv.dist[kFrustumPlanes + p] = pl.x * eye.x + pl.y * eye.y + pl.z * eye.z + pl.w * eye.w;
         }
       }
-      // Colours are clamped to [0,1] per vertex (GL 1.5 §2.14.6, lighting off).
-      for (int c = 0; c < 4; ++c) cv.color[c] = clamp01(b.color[i][c]);
-      // Texgen first, then the unit's texture matrix (§2.10.2, SPEC_NOTES 1). The eye
-      // position and normal only when a generated coordinate needs them; the reference
-      // computes the eye position for texgen unfused (probed, TexGen.h).
+      // The eye position and normal only when lighting or a generated coordinate needs them;
+      // the reference computes the eye position unfused (probed, TexGen.h).
       Vec4 eye(0.0f);
       Vec3f normal{0, 0, 1};
-      if (vs.texGenUnits) {
-        if (vs.needEye) {
-          eye = transform(vs.modelview, b.pos[i]);
-          ++rs.stats->eyePositionVertices;
-        }
-        if (vs.needNormal) {
-          normal = eyeNormal(vs.normalTransform, i < b.normal.size() ? b.normal[i] : Vec3f{0, 0, 1});
-          ++rs.stats->eyeNormalVertices;
-        }
+      if (vs.needEye) {
+        eye = transform(vs.modelview, b.pos[i]);
+        ++rs.stats->eyePositionVertices;
       }
+      if (vs.needNormal) {
+        normal = eyeNormal(vs.normalTransform, i < b.normal.size() ? b.normal[i] : Vec3f{0, 0, 1});
+        ++rs.stats->eyeNormalVertices;
+      }
+      if (vs.lighting) {
+        // Lit colours, clamped (§2.14.6), replace the vertex colour (§2.14).
+        lightVertex(vs.light, eye, normal, b.color[i], cv.color, cv.back, &rs.stats->lightTerms);
+        ++rs.stats->litVertices;
+        if (vs.light.fast) ++rs.stats->litFastVertices;
+      } else {
+        // Colours are clamped to [0,1] per vertex (GL 1.5 §2.14.6, lighting off).
+        for (int c = 0; c < 4; ++c) cv.color[c] = clamp01(b.color[i][c]);
+      }
+      // Texgen first, then the unit's texture matrix (§2.10.2, SPEC_NOTES 1).
       for (unsigned m = vs.texUnits; m; m &= m - 1) {
         const int u = __builtin_ctz(m);
         Vec4 tc = b.tex[i * size_t(b.texUnits) + size_t(u)];
@@ -157,6 +163,28 @@ struct Assembler {
     return w;
   }
 
+  // Two-sided lighting: whether the triangle shows its back, decided as llvmpipe's setup
+  // decides the face it selects colours by (lp_setup_tri.c): the sign of the area of the
+  // snapped vertices (1/256 px, SPEC_NOTES 5.1, y mirrored onto the GL lattice in the llvmpipe
+  // profile), the same test the rasterizer culls by (raster/Rasterizer.cpp), taken on each
+  // triangle after clipping. Zero area (dropped by the rasterizer) counts as front.
+  bool showsBack(const WinVertex& a, const WinVertex& b, const WinVertex& c) const {
+    const WinVertex* v[3] = {&a, &b, &c};
+    int64_t X[3], Y[3];
+    for (int i = 0; i < 3; ++i) {
+      if (!(std::fabs(v[i]->x) < 2.0e6f && std::fabs(v[i]->y) < 2.0e6f)) return false;  // dropped later
+      X[i] = roundEven((v[i]->x - 0.5f) * 256.0f);
+      Y[i] = roundEven((v[i]->y - 0.5f) * 256.0f);
+      if (vs.llvmpipeArithmetic) Y[i] = int64_t(rs.fb->height - 1) * 256 - Y[i];
+    }
+    const int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+    if (area == 0) return false;
+    return (area > 0) != rs.frontIsCCW;
+  }
+  static void useBack(WinVertex& w, const ClipVertex& c) {
+    for (int k = 0; k < 4; ++k) w.color[k] = c.back[k];
+  }
+
   // One triangle of the batch; prov is the provoking vertex (flat shading, §2.13.7).
   void triangle(size_t i0, size_t i1, size_t i2, size_t prov) {
     ++rs.stats->trianglesIn;
@@ -167,21 +195,29 @@ struct Assembler {
       return;
     }
     const float* flat = verts[prov].color;
+    const bool twoSide = vs.lighting && vs.light.twoSide;
     if ((m0 | m1 | m2) == 0) {
-      const WinVertex a = toWindow(verts[i0]), b = toWindow(verts[i1]), c = toWindow(verts[i2]);
+      WinVertex a = toWindow(verts[i0]), b = toWindow(verts[i1]), c = toWindow(verts[i2]);
+      if (twoSide && showsBack(a, b, c)) {
+        useBack(a, verts[i0]);
+        useBack(b, verts[i1]);
+        useBack(c, verts[i2]);
+        flat = verts[prov].back;
+      }
       rasterTriangle(rs, a, b, c, flat);
       return;
     }
     if (m0 & m1 & m2) return;  // wholly outside one plane
     ++rs.stats->trianglesClipped;
-    clipAndDraw(verts[i0], verts[i1], verts[i2], m0 | m1 | m2, flat);
+    clipAndDraw(verts[i0], verts[i1], verts[i2], m0 | m1 | m2, flat, twoSide ? verts[prov].back : nullptr);
   }
 
   // Sutherland–Hodgman, one plane at a time in the reference's order. A new vertex lies at
   // t = d_out / (d_out - d_in) from the outside vertex; position and every attribute are
   // lerped linearly in clip space with that t (SPEC_NOTES 5.7).
+  // flatBack: the provoking vertex's back colour when two-sided lighting is on, else null.
   void clipAndDraw(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, uint32_t planes,
-                   const float* flat) {
+                   const float* flat, const float* flatBack) {
     ClipVertex bufA[kMaxPolyVerts], bufB[kMaxPolyVerts];
     ClipVertex* in = bufA;
     ClipVertex* out = bufB;
@@ -208,8 +244,19 @@ struct Assembler {
     if (n < 3) return;
     WinVertex w[kMaxPolyVerts];
     for (int i = 0; i < n; ++i) w[i] = toWindow(in[i]);
-    // The clipped polygon is drawn as a fan (v[i-1], v[i], v[0]).
-    for (int i = 2; i < n; ++i) rasterTriangle(rs, w[i - 1], w[i], w[0], flat);
+    // The clipped polygon is drawn as a fan (v[i-1], v[i], v[0]); with two-sided lighting each
+    // fan triangle picks its face's colours (the reference's setup decides per triangle).
+    for (int i = 2; i < n; ++i) {
+      if (flatBack && showsBack(w[i - 1], w[i], w[0])) {
+        WinVertex t0 = w[i - 1], t1 = w[i], t2 = w[0];
+        useBack(t0, in[i - 1]);
+        useBack(t1, in[i]);
+        useBack(t2, in[0]);
+        rasterTriangle(rs, t0, t1, t2, flatBack);
+      } else {
+        rasterTriangle(rs, w[i - 1], w[i], w[0], flat);
+      }
+    }
   }
 
   void lerp(ClipVertex& dst, float t, const ClipVertex& out, const ClipVertex& in) const {
@@ -217,6 +264,8 @@ struct Assembler {
                     out.clip.z + t * (in.clip.z - out.clip.z), out.clip.w + t * (in.clip.w - out.clip.w));
     for (int p = 0; p < kMaxPlanes; ++p) dst.dist[p] = out.dist[p] + t * (in.dist[p] - out.dist[p]);
     for (int k = 0; k < 4; ++k) dst.color[k] = out.color[k] + t * (in.color[k] - out.color[k]);
+    if (vs.lighting && vs.light.twoSide)
+      for (int k = 0; k < 4; ++k) dst.back[k] = out.back[k] + t * (in.back[k] - out.back[k]);
     for (unsigned m = vs.texUnits; m; m &= m - 1) {
       const int u = __builtin_ctz(m);
       const Vec4 &a = out.tex[u], &b = in.tex[u];

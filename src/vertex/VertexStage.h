@@ -1,5 +1,6 @@
-// src/vertex/VertexStage.h — per-vertex work: transform, user clip distances, clipping
-// against the view volume, division, viewport, and primitive assembly into triangles.
+// src/vertex/VertexStage.h — per-vertex work: transform, user clip distances, lighting,
+// clipping against the view volume, division, viewport, and primitive assembly into
+// triangles (with the front/back colour choice of two-sided lighting).
 // Receives a validated VertexState and the batch; hands triangles to the rasterizer.
 #pragma once
 #include <GL/gl.h>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "raster/Raster.h"
+#include "lighting/Lighting.h"
 #include "state/Math.h"
 #include "texgen/TexGen.h"
 
@@ -23,8 +25,8 @@ struct VertexBatch {
   // one, when glBegin is called: a draw without texturing records none.
   int texUnits = 0;
   std::vector<Vec4> tex;
-  // The current normal at each glVertex, recorded only when hasNormals: glBegin sets it when a
-  // texgen mode of a unit in use needs eye normals (Context::beginBatch; lighting later).
+  // The current normal at each glVertex, recorded only when hasNormals: glBegin sets it when
+  // lighting is on or a texgen mode of a unit in use needs eye normals (Context::beginBatch).
   bool hasNormals = false;
   std::vector<Vec3f> normal;
   void clear() {
@@ -60,6 +62,13 @@ struct VertexState {
   bool needEye = false, needNormal = false;
   TexGenUnit texGen[kMaxTexUnits];
   NormalTransform normalTransform;
+  // Lighting (lighting/Lighting.h): the lit colours replace the vertex colour before clipping
+  // (GL 1.5 §2.14). With twoSide each vertex also carries its back colour, and each triangle
+  // after clipping takes the colours of the face it shows, decided as the reference decides it:
+  // llvmpipe's setup, on the snapped window coordinates, with the sign culling uses (so the
+  // choice and culling always agree).
+  bool lighting = false;
+  LightingSetup light;
 };
 
 void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch);
