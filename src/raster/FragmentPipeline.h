@@ -77,11 +77,13 @@ inline void textureStage(const K& key, const Setup& s, lanes::F4 fx, lanes::F4 f
   for (unsigned m = key.texUnits(); m; m &= m - 1) {
     const int u = __builtin_ctz(m);
     const SamplerView& view = tu.view[u];
-    // r is read only by 3D textures and depth comparisons. q = 1 at every vertex needs no
-    // divide (Setup::texQ1): in the exact profile always; in the llvmpipe profile, which divides
+    // r is read only by 3D textures, cube maps and depth comparisons. q = 1 at every vertex needs
+    // no divide (Setup::texQ1): in the exact profile always; in the llvmpipe profile, which divides
     // as the reference does, only for an affine triangle, where the interpolated q is exactly 1.
-    const int nc = view.dims == 3 || view.depth ? 3 : 2;
-    const bool divide = !((s.texQ1 >> u) & 1u);
+    // A cube map's direction is (s, t, r) alone in the exact profile (GL 1.5 §3.8.6); the
+    // reference divides it by q like any coordinate (probed: q = −1 flips the face).
+    const int nc = view.dims == 3 || view.depth || view.cube ? 3 : 2;
+    const bool divide = !((s.texQ1 >> u) & 1u) && (view.llvmpipe || !view.cube);
     auto interp = [&](int k) {
       const F4 v = evalPlane(key, s.tex[u][k], fx, fy);
       return key.perspective() ? hn::Mul(v, w) : v;

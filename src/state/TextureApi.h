@@ -19,9 +19,18 @@ inline int bindSlot(GLenum target) {
   }
 }
 
-// Dimensions of an image target: 1, 2 or 3 (proxies included), 0 for anything else.
+// Cube map face of a face target (TEXTURE_CUBE_MAP_POSITIVE_X .. NEGATIVE_Z), or -1.
+inline int cubeFace(GLenum target) {
+  return target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z
+             ? int(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X)
+             : -1;
+}
+
+// Dimensions of an image target: 1, 2 or 3 (proxies and cube map faces included: faces and the
+// cube proxy are 2D images, §3.8.1), 0 for anything else.
 inline int imageTargetDims(GLenum target, bool* proxy) {
   *proxy = false;
+  if (cubeFace(target) >= 0) return 2;
   switch (target) {
     case GL_TEXTURE_1D: return 1;
     case GL_TEXTURE_2D: return 2;
@@ -29,16 +38,30 @@ inline int imageTargetDims(GLenum target, bool* proxy) {
     case GL_PROXY_TEXTURE_1D: *proxy = true; return 1;
     case GL_PROXY_TEXTURE_2D: *proxy = true; return 2;
     case GL_PROXY_TEXTURE_3D: *proxy = true; return 3;
+    case GL_PROXY_TEXTURE_CUBE_MAP: *proxy = true; return 2;
     default: return 0;
   }
 }
 
-// The object bound to `target` on the active unit (or the proxy object), nullptr if the
-// target is not an image target of `dims` dimensions.
-inline TextureObject* imageTargetObject(Context& c, GLenum target, int dims, bool* proxy) {
-  if (imageTargetDims(target, proxy) != dims) return nullptr;
-  if (*proxy) return &c.st.tex.proxies[dims - 1];
-  return c.st.tex.units[c.st.activeTexture].bound[dims - 1];
+// An image target resolved on the active unit: the object whose images it names (the proxy
+// object for proxies) and the face (0 unless a cube map face).
+struct ImageTarget {
+  TextureObject* obj = nullptr;  // null: not an image target of the entry point's dimensions
+  int face = 0;
+  bool proxy = false;
+  bool cube = false;  // a face or the cube proxy: its images must be square (§3.8.1)
+  TexImage& image(int level) const { return obj->image(face, level); }
+};
+
+inline ImageTarget imageTarget(Context& c, GLenum target, int dims) {
+  ImageTarget t;
+  if (imageTargetDims(target, &t.proxy) != dims) return t;
+  const int face = cubeFace(target);
+  t.cube = face >= 0 || target == GL_PROXY_TEXTURE_CUBE_MAP;
+  t.face = face >= 0 ? face : 0;
+  const int slot = t.cube ? kTexCube : dims - 1;
+  t.obj = t.proxy ? &c.st.tex.proxies[slot] : c.st.tex.units[c.st.activeTexture].bound[slot];
+  return t;
 }
 
 inline int maxLevels(int dims) { return dims == 3 ? kMax3DTextureLevels : kMaxTextureLevels; }

@@ -42,14 +42,16 @@ int referenceBytesPerTexel(GLint internalFormat) {
   }
 }
 
-bool referenceFits(int dims, int w, int h, int d, GLint internalFormat, bool singleLevel) {
+// A cube map holds six faces of the chain (`layers` = 6: the reference lays them out as six
+// layers of one resource).
+bool referenceFits(int dims, int w, int h, int d, GLint internalFormat, bool singleLevel, int layers = 1) {
   const uint64_t bpp = uint64_t(referenceBytesPerTexel(internalFormat));
   auto al = [](uint64_t x, uint64_t a) { return (x + a - 1) / a * a; };
   uint64_t total = 0;
   uint64_t W = uint64_t(std::max(w, 1)), H = uint64_t(std::max(h, 1)), D = uint64_t(std::max(d, 1));
   for (;;) {
     const uint64_t row = al(al(W, 4) * bpp, 64);
-    total += row * (dims == 1 ? 1 : al(H, 4)) * D;
+    total += row * (dims == 1 ? 1 : al(H, 4)) * D * uint64_t(layers);
     if (total > (1ull << 31)) return false;
     if (singleLevel || (W == 1 && H == 1 && D == 1)) break;
     W = std::max<uint64_t>(1, W / 2);
@@ -98,9 +100,9 @@ bool legalDimensions(int dims, int level, int w, int h, int d, int border) {
   return true;
 }
 
-// Defines level `level` of obj: allocates (GL_OUT_OF_MEMORY leaves everything as it was).
-bool defineImage(Context& c, TextureObject& obj, int level, GLint internalFormat, const InternalFormat& fmt, int w,
-                 int h, int d) {
+// Defines the image `dst` (a level of an object): allocates (GL_OUT_OF_MEMORY leaves everything
+// as it was).
+bool defineImage(Context& c, TexImage& dst, const InternalFormat& fmt, int w, int h, int d) {
   TexImage img;
   img.internalFormat = fmt.reported;
   img.fmt = fmt;
@@ -113,37 +115,44 @@ bool defineImage(Context& c, TextureObject& obj, int level, GLint internalFormat
     c.recordError(GL_OUT_OF_MEMORY);
     return false;
   }
-  (void)internalFormat;
-  obj.levels[size_t(level)] = std::move(img);
+  dst = std::move(img);
   return true;
 }
 
-// GL_GENERATE_MIPMAP (§3.8.8): a change to the base level rebuilds the levels below it.
-void noteGenerateMipmap(Context& c, TextureObject& obj, int level) {
-  if (obj.sampler.generateMipmap && level == obj.sampler.baseLevel && obj.sampler.baseLevel < obj.sampler.maxLevel)
-    if (!generateMipmaps(obj, c.profile == GL_COMPAT_PROFILE_LLVMPIPE)) c.recordError(GL_OUT_OF_MEMORY);
+// GL_GENERATE_MIPMAP (§3.8.8): a change to the base level rebuilds the levels below it (of that
+// face only, for a cube map).
+void noteGenerateMipmap(Context& c, const ImageTarget& t, int level) {
+  const SamplerParams& sp = t.obj->sampler;
+  if (sp.generateMipmap && level == sp.baseLevel && sp.baseLevel < sp.maxLevel)
+    if (!generateMipmaps(*t.obj, t.face, c.profile == GL_COMPAT_PROFILE_LLVMPIPE)) c.recordError(GL_OUT_OF_MEMORY);
 }
+
+// Cube map faces are square (§3.8.1: "width and height must be equal").
+bool squareIfCube(const ImageTarget& t, int width, int height) { return !t.cube || width == height; }
 
 void texImage(int dims, GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
               GLsizei depth, GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
   GLC_CONTEXT_OR_RETURN();
   GLC_OUTSIDE_BEGIN_END();
-  bool proxy = false;
-  TextureObject* obj = imageTargetObject(*ctx, target, dims, &proxy);
+  const ImageTarget t = imageTarget(*ctx, target, dims);
+  TextureObject* obj = t.obj;
+  const bool proxy = t.proxy;
   if (!obj) return ctx->recordError(GL_INVALID_ENUM);
   if (level < 0 || level >= maxLevels(dims)) return ctx->recordError(GL_INVALID_VALUE);
   if (border != 0 && border != 1) return ctx->recordError(GL_INVALID_VALUE);
   if (width < 0 || height < 0 || depth < 0) return ctx->recordError(GL_INVALID_VALUE);
+  // A non-square face is an error; a non-square cube proxy is only "does not fit" (probed).
+  if (!proxy && !squareIfCube(t, width, height)) return ctx->recordError(GL_INVALID_VALUE);
   if (GLenum e = checkFormatType(format, type)) return ctx->recordError(e);
   InternalFormat fmt;
   if (!lookupInternalFormat(internalFormat, &fmt)) return ctx->recordError(GL_INVALID_VALUE);
   if (fmt.isDepth() && dims == 3) return ctx->recordError(GL_INVALID_OPERATION);  // GL 1.4: 1D and 2D only
   if (GLenum e = checkFormatAgainstImage(*ctx, format, type, fmt.isDepth())) return ctx->recordError(e);
   const int b = border;
-  const bool sizeOk = legalDimensions(dims, level, width, height, depth, b);
+  const bool sizeOk = legalDimensions(dims, level, width, height, depth, b) && squareIfCube(t, width, height);
   const int w = width - 2 * b, h = dims >= 2 ? height - 2 * b : 1, d = dims == 3 ? depth - 2 * b : 1;
   const bool fits = sizeOk && referenceFits(dims, w, h, d, internalFormat,
-                                            level == 0 && !needsMipmaps(obj->sampler.minFilter));
+                                            level == 0 && !needsMipmaps(obj->sampler.minFilter), t.cube ? 6 : 1);
   if (proxy) {
     // A proxy that would not fit clears the proxy level's state; nothing is an error (§3.8.1).
     TexImage img;
@@ -154,12 +163,12 @@ void texImage(int dims, GLenum target, GLint level, GLint internalFormat, GLsize
       img.height = h;
       img.depth = d;
     }
-    obj->levels[size_t(level)] = std::move(img);
+    t.image(level) = std::move(img);
     return;
   }
   if (!sizeOk) return ctx->recordError(GL_INVALID_VALUE);
   if (!fits) return ctx->recordError(GL_OUT_OF_MEMORY);
-  if (!defineImage(*ctx, *obj, level, internalFormat, fmt, w, h, d)) return;
+  if (!defineImage(*ctx, t.image(level), fmt, w, h, d)) return;
   if (pixels && w > 0 && h > 0 && d > 0) {
     // The border texels are skipped: the reference drops them (SPEC_NOTES 0).
     PixelStoreModes m = ctx->st.unpack;
@@ -170,23 +179,19 @@ void texImage(int dims, GLenum target, GLint level, GLint internalFormat, GLsize
       if (dims >= 2) m.skipRows += b;
       if (dims == 3) m.skipImages += b;
     }
-    unpackImage(m, ctx->st.tex.transfer, format, type, pixels, w, h, d, obj->levels[size_t(level)], 0, 0, 0,
-                dims == 3);
+    unpackImage(m, ctx->st.tex.transfer, format, type, pixels, w, h, d, t.image(level), 0, 0, 0, dims == 3);
   }
-  noteGenerateMipmap(*ctx, *obj, level);
+  noteGenerateMipmap(*ctx, t, level);
   ctx->markDirty(kDirtyTexture);
 }
 
-// The checks shared by glTexSubImage* and glCopyTexSubImage*: the image to change, or null
-// with the error recorded.
-TexImage* subImageTarget(Context& c, int dims, GLenum target, GLint level, bool* failed) {
-  *failed = true;
-  bool proxy = false;
-  TextureObject* obj = imageTargetObject(c, target, dims, &proxy);
-  if (!obj || proxy) return c.recordError(GL_INVALID_ENUM), nullptr;
-  if (level < 0 || level >= maxLevels(dims)) return c.recordError(GL_INVALID_VALUE), nullptr;
-  *failed = false;
-  return &obj->levels[size_t(level)];
+// The checks shared by glTexSubImage* and glCopyTexSubImage*: the target of the image to
+// change, or a null object with the error recorded.
+ImageTarget subImageTarget(Context& c, int dims, GLenum target, GLint level) {
+  ImageTarget t = imageTarget(c, target, dims);
+  if (!t.obj || t.proxy) return c.recordError(GL_INVALID_ENUM), ImageTarget{};
+  if (level < 0 || level >= maxLevels(dims)) return c.recordError(GL_INVALID_VALUE), ImageTarget{};
+  return t;
 }
 
 bool subRegionOk(const TexImage& img, int dims, int x, int y, int z, int w, int h, int d) {
@@ -201,9 +206,9 @@ void texSubImage(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z
                  GLenum format, GLenum type, const GLvoid* pixels) {
   GLC_CONTEXT_OR_RETURN();
   GLC_OUTSIDE_BEGIN_END();
-  bool failed;
-  TexImage* img = subImageTarget(*ctx, dims, target, level, &failed);
-  if (failed) return;
+  const ImageTarget t = subImageTarget(*ctx, dims, target, level);
+  if (!t.obj) return;
+  TexImage* img = &t.image(level);
   if (GLenum e = checkFormatType(format, type)) return ctx->recordError(e);
   if (!img->fmt.base) return ctx->recordError(GL_INVALID_OPERATION);  // no image at this level
   if (w < 0 || h < 0 || d < 0) return ctx->recordError(GL_INVALID_VALUE);
@@ -212,8 +217,7 @@ void texSubImage(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z
   if (!pixels || w == 0 || h == 0 || d == 0) return;
   unpackImage(ctx->st.unpack, ctx->st.tex.transfer, format, type, pixels, w, dims >= 2 ? h : 1, dims == 3 ? d : 1,
               *img, x, dims >= 2 ? y : 0, dims == 3 ? z : 0, dims == 3);
-  bool proxy = false;
-  if (TextureObject* obj = imageTargetObject(*ctx, target, dims, &proxy)) noteGenerateMipmap(*ctx, *obj, level);
+  noteGenerateMipmap(*ctx, t, level);
   ctx->markDirty(kDirtyTexture);
 }
 
@@ -275,12 +279,13 @@ void copyTexImage(int dims, GLenum target, GLint level, GLenum internalFormat, G
                   GLsizei height, GLint border) {
   GLC_CONTEXT_OR_RETURN();
   GLC_OUTSIDE_BEGIN_END();
-  bool proxy = false;
-  TextureObject* obj = imageTargetObject(*ctx, target, dims, &proxy);
-  if (!obj || proxy || dims == 3) return ctx->recordError(GL_INVALID_ENUM);
+  const ImageTarget t = imageTarget(*ctx, target, dims);
+  TextureObject* obj = t.obj;
+  if (!obj || t.proxy || dims == 3) return ctx->recordError(GL_INVALID_ENUM);
   if (level < 0 || level >= maxLevels(dims)) return ctx->recordError(GL_INVALID_VALUE);
   if (border != 0 && border != 1) return ctx->recordError(GL_INVALID_VALUE);
   if (width < 0 || height < 0) return ctx->recordError(GL_INVALID_VALUE);
+  if (!squareIfCube(t, width, height)) return ctx->recordError(GL_INVALID_VALUE);
   InternalFormat fmt;
   // 1..4 are not accepted by glCopyTexImage (§3.8.2 names only the symbolic formats); the
   // reference reports a bad copy format as GL_INVALID_ENUM (probed with 4 and 7), not VALUE.
@@ -290,12 +295,13 @@ void copyTexImage(int dims, GLenum target, GLint level, GLenum internalFormat, G
   const int b = border;
   if (!legalDimensions(dims, level, width, height, 1, b)) return ctx->recordError(GL_INVALID_VALUE);
   const int w = width - 2 * b, h = dims == 2 ? height - 2 * b : 1;
-  if (!referenceFits(dims, w, h, 1, GLint(internalFormat), level == 0 && !needsMipmaps(obj->sampler.minFilter)))
+  if (!referenceFits(dims, w, h, 1, GLint(internalFormat), level == 0 && !needsMipmaps(obj->sampler.minFilter),
+                     t.cube ? 6 : 1))
     return ctx->recordError(GL_OUT_OF_MEMORY);
-  if (!defineImage(*ctx, *obj, level, GLint(internalFormat), fmt, w, h, 1)) return;
+  if (!defineImage(*ctx, t.image(level), fmt, w, h, 1)) return;
   // The border pixels of the rectangle are dropped with the border (SPEC_NOTES 0).
-  if (w > 0 && h > 0) copyRect(*ctx, obj->levels[size_t(level)], x + b, dims == 2 ? y + b : y, w, h, 0, 0, 0);
-  noteGenerateMipmap(*ctx, *obj, level);
+  if (w > 0 && h > 0) copyRect(*ctx, t.image(level), x + b, dims == 2 ? y + b : y, w, h, 0, 0, 0);
+  noteGenerateMipmap(*ctx, t, level);
   ctx->markDirty(kDirtyTexture);
 }
 
@@ -303,17 +309,16 @@ void copyTexSubImage(int dims, GLenum target, GLint level, GLint xoff, GLint yof
                      GLsizei w, GLsizei h) {
   GLC_CONTEXT_OR_RETURN();
   GLC_OUTSIDE_BEGIN_END();
-  bool failed;
-  TexImage* img = subImageTarget(*ctx, dims, target, level, &failed);
-  if (failed) return;
+  const ImageTarget t = subImageTarget(*ctx, dims, target, level);
+  if (!t.obj) return;
+  TexImage* img = &t.image(level);
   if (!img->fmt.base) return ctx->recordError(GL_INVALID_OPERATION);
   if (w < 0 || h < 0) return ctx->recordError(GL_INVALID_VALUE);
   if (!subRegionOk(*img, dims, xoff, yoff, zoff, w, dims >= 2 ? h : 1, 1)) return ctx->recordError(GL_INVALID_VALUE);
   if (!copySourceOk(*ctx, img->fmt.isDepth())) return;
   if (w == 0 || h == 0) return;
   copyRect(*ctx, *img, x, y, w, dims >= 2 ? h : 1, xoff, dims >= 2 ? yoff : 0, dims == 3 ? zoff : 0);
-  bool proxy = false;
-  if (TextureObject* obj = imageTargetObject(*ctx, target, dims, &proxy)) noteGenerateMipmap(*ctx, *obj, level);
+  noteGenerateMipmap(*ctx, t, level);
   ctx->markDirty(kDirtyTexture);
 }
 
@@ -326,9 +331,8 @@ bool levelParameter(GLenum target, GLint level, GLenum pname, double* out) {
   bool proxy = false;
   const int dims = imageTargetDims(target, &proxy);
   if (!dims) return ctx->recordError(GL_INVALID_ENUM), false;
-  TextureObject* obj = imageTargetObject(*ctx, target, dims, &proxy);
   if (level < 0 || level >= maxLevels(dims)) return ctx->recordError(GL_INVALID_VALUE), false;
-  const TexImage& img = obj->levels[size_t(level)];
+  const TexImage& img = imageTarget(*ctx, target, dims).image(level);
   const InternalFormat& f = img.fmt;
   auto colorBits = [&](int c) { return f.bits[c]; };
   switch (pname) {
@@ -414,7 +418,7 @@ GLAPI void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum format, G
   if (GLenum e = checkFormatType(format, type)) return ctx->recordError(e);
   if (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX || type == GL_BITMAP)
     return ctx->recordError(GL_INVALID_OPERATION);
-  const TexImage& img = imageTargetObject(*ctx, target, dims, &proxy)->levels[size_t(level)];
+  const TexImage& img = imageTarget(*ctx, target, dims).image(level);
   if (img.fmt.base && (format == GL_DEPTH_COMPONENT) != img.fmt.isDepth()) return ctx->recordError(GL_INVALID_OPERATION);
   if (!pixels || !img.defined()) return;
   packImage(ctx->st.pack, img, format, type, pixels, dims == 3);

@@ -10,15 +10,15 @@
 
 namespace gl_compat {
 
-bool generateMipmaps(TextureObject& obj, bool llvmpipe) {
+bool generateMipmaps(TextureObject& obj, int face, bool llvmpipe) {
   const int base = obj.sampler.baseLevel;
   if (base < 0 || base >= kMaxTextureLevels) return true;
-  const TexImage& top = obj.levels[size_t(base)];
+  const TexImage& top = obj.image(face, base);
   if (!top.defined() || top.fmt.isDepth()) return true;
   const int dims = top.depth > 1 || obj.target == kTex3D ? 3 : top.height > 1 || obj.target != kTex1D ? 2 : 1;
   const int maxLevel = std::min(obj.sampler.maxLevel, kMaxTextureLevels - 1);
   for (int level = base + 1; level <= maxLevel; ++level) {
-    const TexImage& src = obj.levels[size_t(level - 1)];
+    const TexImage& src = obj.image(face, level - 1);
     if (src.width <= 1 && src.height <= 1 && src.depth <= 1) break;
     TexImage dst;
     dst.internalFormat = src.internalFormat;
@@ -33,7 +33,7 @@ bool generateMipmaps(TextureObject& obj, bool llvmpipe) {
     }
     // A one-level object holding the source level, sampled LINEAR and clamped to the edge.
     TextureObject one;
-    one.target = obj.target;
+    one.target = obj.target == kTexCube ? kTex2D : obj.target;  // a face is a 2D image
     one.sampler.minFilter = GL_LINEAR;
     one.sampler.magFilter = GL_LINEAR;
     one.sampler.wrapS = one.sampler.wrapT = one.sampler.wrapR = GL_CLAMP_TO_EDGE;
@@ -65,7 +65,7 @@ bool generateMipmaps(TextureObject& obj, bool llvmpipe) {
           dst.texels[(i0 + size_t(l)) * 4 + size_t(c)] = uint8_t(unormToUnorm(q, bits, 8));
         }
     }
-    obj.levels[size_t(level)] = std::move(dst);
+    obj.image(face, level) = std::move(dst);
   }
   return true;
 }

@@ -11,6 +11,6 @@ namespace gl_compat {
 // profile: llvmpipe's 8-bit sampler gives its r(r(a, b), r(c, d)) rounding (SPEC_NOTES 0), the
 // exact profile the float bilinear. Colour formats only; a depth texture keeps its levels.
 // Returns false on GL_OUT_OF_MEMORY, leaving the levels as they were.
-bool generateMipmaps(TextureObject& obj, bool llvmpipe);
+bool generateMipmaps(TextureObject& obj, int face, bool llvmpipe);
 
 }  // namespace gl_compat

@@ -14,6 +14,7 @@ SampleQuadFn selectSampleFn(const SamplerView& v);
 SampleQuadFn sampleFn2D(Filter minF, Filter magF, WrapClass wc, Arith a);
 SampleQuadFn sampleFn1D3D(int dims, Filter minF, Filter magF, Arith a);
 SampleQuadFn sampleFnDepth(int dims, bool llvm);
+SampleQuadFn sampleFnCube(Arith a);  // SampleCube.cpp
 
 // The REPEAT / CLAMP_TO_EDGE 2D instances built for AVX2 (SampleTable2DAvx2.cpp: the same
 // operations, so the same bits); nullptr for the generic wrap class. Only call when cpuHasAvx2().

@@ -62,6 +62,16 @@ void expandBorder(GLenum base, const float (&in)[4], float (&out)[4]) {
 namespace sample {
 
 SampleQuadFn selectSampleFn(const SamplerView& v) {
+  if (v.cube) {
+    // The reference filters cube maps in 8 bits unless a mip filter's per-pixel λ meets
+    // differing min and mag filters (probed: the GL default NEAREST_MIPMAP_LINEAR / LINEAR runs
+    // the float path on a mipmapped cube map, while the same filters on a 2D texture run 8 bits).
+    if (!v.llvmpipe) return sampleFnCube(Arith::Exact);
+    const bool minLinear = v.minFilter == Filter::Linear || v.minFilter == Filter::LinearMipmapNearest ||
+                           v.minFilter == Filter::LinearMipmapLinear;
+    const bool aos = !v.mipmapped || minLinear == (v.magFilter == Filter::Linear);
+    return sampleFnCube(aos ? Arith::LlvmAos : Arith::LlvmFloat);
+  }
   if (v.depth) return sampleFnDepth(v.dims, v.llvmpipe);
   // The reference filters in 8 bits only for unorm8-fitting formats (all our colour storage,
   // reduced-precision ones included: util_format_fits_8unorm), REPEAT / CLAMP_TO_EDGE on every
@@ -80,45 +90,27 @@ SampleQuadFn selectSampleFn(const SamplerView& v) {
 
 }  // namespace sample
 
-bool buildSamplerView(const TextureObject& tex, float unitLodBias, bool llvmpipe, bool yDown, SamplerView* out) {
-  if (!out) return false;
-  SamplerView v;
-  switch (tex.target) {
-    case kTex1D: v.dims = 1; break;
-    case kTex2D: v.dims = 2; break;
-    case kTex3D: v.dims = 3; break;
-    default: return false;  // cube maps: the texgen issue
-  }
-  const SamplerParams& sp = tex.sampler;
-  const int maxLevels = v.dims == 3 ? kMax3DTextureLevels : kMaxTextureLevels;
-  const int levelsStored = std::min<int>(maxLevels, int(tex.levels.size()));
-  v.minFilter = toFilter(sp.minFilter);
-  v.magFilter = sp.magFilter == GL_NEAREST ? Filter::Nearest : Filter::Linear;
-  v.mipmapped = v.minFilter >= Filter::NearestMipmapNearest;
-  v.llvmpipe = llvmpipe;
-  v.yDown = yDown;
+namespace {
 
-  // Base level (SPEC_NOTES 3.5): it must exist with a non-zero size.
+// The complete chain base..q of one face (SPEC_NOTES 3.5): the level views of levels base..q
+// into `levels`, q into *q; false when the face is incomplete for the view's filters.
+bool faceChain(const TextureObject& tex, int face, const SamplerView& v, int levelsStored, LevelView* levels, int* qOut) {
+  const SamplerParams& sp = tex.sampler;
+  // Base level: it must exist with a non-zero size.
   const int base = sp.baseLevel;
   if (base < 0 || base >= levelsStored) return false;
-  const TexImage& b = tex.levels[size_t(base)];
+  const TexImage& b = tex.image(face, base);
   int bw, bh, bd;
   extent(b, v.dims, bw, bh, bd);
   if (!b.defined() || bw <= 0 || bh <= 0 || bd <= 0) return false;
   const bool isDepth = b.fmt.isDepth();
   if (isDepth ? b.depthTexels.size() < size_t(bw) * bh * bd : b.texels.size() < size_t(bw) * bh * bd * 4)
     return false;
-
   // The chain base..q when the min filter reads mipmaps: p = floor(log2(max size)) + base,
   // q = min(p, MAX_LEVEL); every level present with size max(1, dim >> (i − base)) and the
   // base's internal format. MAX_LEVEL < BASE_LEVEL is mipmap-incomplete (as Mesa's
   // _mesa_test_texobj_completeness: it leaves NEAREST / LINEAR sampling of the base working).
   int q = base;
-  // Measured on Mesa 22.3.6 (llvmpipe): MAX_LEVEL < BASE_LEVEL with MIN = LINEAR (or NEAREST)
-  // leaves the unit enabled and samples (0, 0, 0, 0) everywhere (a sampler view whose last level
-  // precedes its first); with a mipmap filter the unit is off. The spec only needs the base level
-  // there, which the exact profile samples.
-  const bool zeroView = !v.mipmapped && sp.maxLevel < base && llvmpipe;
   if (v.mipmapped) {
     if (sp.maxLevel < base) return false;
     int p = base, m = std::max(bw, std::max(bh, bd));
@@ -126,7 +118,7 @@ bool buildSamplerView(const TextureObject& tex, float unitLodBias, bool llvmpipe
     q = std::min(p, sp.maxLevel);
     q = std::min(q, levelsStored - 1);
     for (int i = base + 1; i <= q; ++i) {
-      const TexImage& img = tex.levels[size_t(i)];
+      const TexImage& img = tex.image(face, i);
       int w, h, d;
       extent(img, v.dims, w, h, d);
       const int s = i - base;
@@ -137,17 +129,86 @@ bool buildSamplerView(const TextureObject& tex, float unitLodBias, bool llvmpipe
         return false;
     }
   }
-  v.baseLevel = base;
-  v.maxLevel = q;
   for (int i = base; i <= q; ++i) {
-    const TexImage& img = tex.levels[size_t(i)];
-    LevelView& L = v.level[i];
+    const TexImage& img = tex.image(face, i);
+    LevelView& L = levels[i];
     extent(img, v.dims, L.w, L.h, L.d);
     L.texels = isDepth ? nullptr : img.texels.data();
     L.depth = isDepth ? img.depthTexels.data() : nullptr;
   }
+  *qOut = q;
+  return true;
+}
+
+// Cube completeness (GL 1.5 §3.8.10): the six base images square, of one size and one internal
+// format. (Each face's own chain is checked by faceChain.)
+bool cubeComplete(const TextureObject& tex) {
+  const TexImage& f0 = tex.image(0, tex.sampler.baseLevel);
+  if (f0.width != f0.height) return false;
+  for (int f = 1; f < kCubeFaces; ++f) {
+    const TexImage& img = tex.image(f, tex.sampler.baseLevel);
+    if (img.width != f0.width || img.height != f0.height || img.internalFormat != f0.internalFormat ||
+        img.fmt.base != f0.fmt.base)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool buildSamplerView(const TextureObject& tex, float unitLodBias, bool llvmpipe, bool yDown, SamplerView* out) {
+  if (!out) return false;
+  SamplerView v;
+  switch (tex.target) {
+    case kTex1D: v.dims = 1; break;
+    case kTex2D: v.dims = 2; break;
+    case kTex3D: v.dims = 3; break;
+    case kTexCube: v.dims = 2, v.cube = true; break;
+    default: return false;
+  }
+  const SamplerParams& sp = tex.sampler;
+  const int maxLevels = v.dims == 3 ? kMax3DTextureLevels : kMaxTextureLevels;
+  const int levelsStored = std::min<int>(maxLevels, int(tex.levels.size()));
+  v.minFilter = toFilter(sp.minFilter);
+  v.magFilter = sp.magFilter == GL_NEAREST ? Filter::Nearest : Filter::Linear;
+  v.mipmapped = v.minFilter >= Filter::NearestMipmapNearest;
+  v.llvmpipe = llvmpipe;
+  v.yDown = yDown;
+
+  const int base = sp.baseLevel;
+  int q = base;
+  if (v.cube) {
+    for (int f = 0; f < kCubeFaces; ++f)
+      if (!faceChain(tex, f, v, levelsStored, v.faceLevel[f], &q)) return false;
+    if (!cubeComplete(tex)) return false;
+    for (int i = base; i <= q; ++i) v.level[i] = v.faceLevel[0][i];
+  } else if (!faceChain(tex, 0, v, levelsStored, v.level, &q)) {
+    return false;
+  }
+  const TexImage& b = tex.image(0, base);
+  const bool isDepth = b.fmt.isDepth();
+  if (v.cube && isDepth) return false;  // depth cube maps are GL 3; GL 1.4 depth textures are 1D/2D
+  // Measured on Mesa 22.3.6 (llvmpipe): MAX_LEVEL < BASE_LEVEL with MIN = LINEAR (or NEAREST)
+  // leaves the unit enabled and samples (0, 0, 0, 0) everywhere (a sampler view whose last level
+  // precedes its first); with a mipmap filter the unit is off. The spec only needs the base level
+  // there, which the exact profile samples.
+  const bool zeroView = !v.mipmapped && sp.maxLevel < base && llvmpipe;
+  v.baseLevel = base;
+  v.maxLevel = q;
 
   for (int k = 0; k < 3; ++k) v.wrap[k] = toWrap(k == 0 ? sp.wrapS : (k == 1 ? sp.wrapT : sp.wrapR));
+  if (v.cube && llvmpipe) {
+    // The reference clamps cube faces to their edges whatever WRAP_S / WRAP_T say (probed: REPEAT,
+    // CLAMP, CLAMP_TO_BORDER and MIRRORED_REPEAT give CLAMP_TO_EDGE's bytes), and drops the mip
+    // filter of a one-level chain (its sampler view has last_level = first_level).
+    v.wrap[0] = v.wrap[1] = Wrap::ClampToEdge;
+    if (v.mipmapped && q == base) {
+      v.minFilter = (v.minFilter == Filter::LinearMipmapNearest || v.minFilter == Filter::LinearMipmapLinear)
+                        ? Filter::Linear
+                        : Filter::Nearest;
+      v.mipmapped = false;
+    }
+  }
   v.needsLod = v.mipmapped || (v.minFilter == Filter::Linear) != (v.magFilter == Filter::Linear);
 
   // Depth textures (GL 1.4 §3.8.14): the texel is D, compared against r with COMPARE_R_TO_TEXTURE,

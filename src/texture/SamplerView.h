@@ -52,7 +52,8 @@ using SampleQuadFn = void (*)(const SamplerView& v, const float (&coord)[3][4], 
 
 struct SamplerView {
   SampleQuadFn sample = nullptr;  // chosen by buildSamplerView from the fields below
-  int dims = 2;                   // 1, 2 or 3
+  int dims = 2;                   // 1, 2 or 3 (2 for cube maps)
+  bool cube = false;              // a cube map: (s, t, r) is a direction (GL 1.5 §3.8.6)
   GLenum baseFormat = GL_RGBA;    // ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, RGB, RGBA
                                   // (depth textures: the base format DEPTH_TEXTURE_MODE gives)
   Wrap wrap[3] = {Wrap::Repeat, Wrap::Repeat, Wrap::Repeat};
@@ -60,7 +61,8 @@ struct SamplerView {
   bool mipmapped = false;         // minFilter reads mipmaps
   bool needsLod = false;          // λ decides something: mipmapped, or min and mag differ
   int baseLevel = 0, maxLevel = 0;  // levels base..q of the complete chain (SPEC_NOTES 3.4)
-  LevelView level[kMaxTextureLevels];
+  LevelView level[kMaxTextureLevels];  // cube maps: face 0's chain
+  LevelView faceLevel[kCubeFaces][kMaxTextureLevels];  // cube maps only: each face's chain
   float border[4] = {0, 0, 0, 0};   // TEXTURE_BORDER_COLOR, clamped
   // λ = clamp(log2 ρ + bias, minLod, maxLod), bias = clamp(object + unit bias,
   // ±MAX_TEXTURE_LOD_BIAS) (SPEC_NOTES 3.1; the llvmpipe profile quantises it as st/mesa).
