@@ -49,7 +49,7 @@ CONF_CASE(tex_cube_multitexture_reflection, "cube-map multitexture texgen-reflec
   cube::patternedCube(16, GL_LINEAR, 3);
   cube::genSTR(GL_REFLECTION_MAP);
   glActiveTexture(GL_TEXTURE0);
-  glTranslatef(0, 0, -3.5f);
+  glTranslatef(0.15f, 0.07f, -3.5f);
   glRotatef(-30, 1, 0.5f, 0);
   cube::sphere(1.25f, 28, 18, true);
 }

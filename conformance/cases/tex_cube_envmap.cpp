@@ -4,7 +4,10 @@
 // NORMAL_MAP into a smooth "irradiance" cube for a diffuse lookup, under rotated modelviews and
 // with the texture matrix that keeps the environment fixed in the world.
 //
-// Meshes are CubeUtil.h's (float, the same libm on both sides).
+// Meshes are CubeUtil.h's (float, the same libm on both sides). No mesh is centred on the view
+// axis: for a sphere there, the face-tie planes n_x = ±n_y (and r_x = ±r_y) contain the eye and
+// project onto the window's diagonals through pixel centres, where the face depends on the last
+// bit of the interpolated coordinate (measured: 11 pixels of one sphere flipped between faces).
 #include <vector>
 
 #include "CubeUtil.h"
@@ -33,7 +36,7 @@ void patternedChain(int n) {
     }
 }
 
-// A smooth 4x4 cube whose faces are lit as by a key light from +X+Y and a blue fill from −Z.
+// A smooth 8x8 cube whose faces are lit as by a key light from +X+Y and a blue fill from −Z.
 GLuint irradianceCube() {
   GLuint t = 0;
   glGenTextures(1, &t);
@@ -41,25 +44,25 @@ GLuint irradianceCube() {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const float key[3] = {0.7f, 0.6f, 0.2f}, fill[3] = {0.1f, -0.2f, -0.9f};
   for (int f = 0; f < 6; ++f) {
-    unsigned char px[4 * 4 * 4];
-    for (int y = 0; y < 4; ++y)
-      for (int x = 0; x < 4; ++x) {
+    unsigned char px[8 * 8 * 4];
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x) {
         // The direction of the texel centre by the face table, so the map is continuous across
         // the seams (up to the clamp within each face).
         float d[3], l = 0;
-        cube::texelDirection(f, (float(x) + 0.5f) / 2 - 1, (float(y) + 0.5f) / 2 - 1, d);
+        cube::texelDirection(f, (float(x) + 0.5f) / 4 - 1, (float(y) + 0.5f) / 4 - 1, d);
         for (int j = 0; j < 3; ++j) l += d[j] * d[j];
         l = std::sqrt(l);
         float kd = 0, fd = 0;
         for (int j = 0; j < 3; ++j) kd += d[j] / l * key[j], fd += d[j] / l * fill[j];
         kd = kd < 0 ? 0 : kd, fd = fd < 0 ? 0 : fd;
-        unsigned char* p = &px[(y * 4 + x) * 4];
+        unsigned char* p = &px[(y * 8 + x) * 4];
         p[0] = (unsigned char)(60 + 190 * kd);
         p[1] = (unsigned char)(60 + 160 * kd + 40 * fd);
         p[2] = (unsigned char)(70 + 80 * kd + 100 * fd);
         p[3] = 255;
       }
-    glTexImage2D(cube::faceTarget(f), 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    glTexImage2D(cube::faceTarget(f), 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
   }
   cube::filters(GL_LINEAR, GL_LINEAR);
   cube::wraps(GL_CLAMP_TO_EDGE);
@@ -75,7 +78,7 @@ CONF_CASE(tex_cube_reflection_sphere, "cube-map texgen-reflection texture-matrix
   cube::replaceEnv();
   cube::patternedCube(16, GL_LINEAR);
   cube::genSTR(GL_REFLECTION_MAP);
-  glTranslatef(0, 0, -3.5f);
+  glTranslatef(0.17f, -0.11f, -3.5f);
   worldFixedEnvironment(35, 1, 0.4f, 0);
   cube::sphere(1.25f, 32, 20);
 }
@@ -94,7 +97,7 @@ CONF_CASE(tex_cube_reflection_torus_mipmap, "cube-map texgen-reflection mipmap n
   cube::wraps(GL_CLAMP_TO_EDGE);
   cube::genSTR(GL_REFLECTION_MAP);
   glEnable(GL_NORMALIZE);
-  glTranslatef(0, 0, -4);
+  glTranslatef(-0.12f, 0.09f, -4);
   glRotatef(-58, 1, 0.3f, 0);
   glScalef(1.15f, 0.9f, 1.3f);
   cube::torus(1, 0.42f, 1, 32, 16);
@@ -107,7 +110,7 @@ CONF_CASE(tex_cube_reflection_torus_nearest, "cube-map texgen-reflection", 96, 9
   cube::replaceEnv();
   cube::patternedCube(8, GL_NEAREST);
   cube::genSTR(GL_REFLECTION_MAP);
-  glTranslatef(0.1f, -0.1f, -4);
+  glTranslatef(0.13f, -0.06f, -4);
   worldFixedEnvironment(-40, 0.2f, 1, 0.5f);
   glRotatef(70, 1, 0, 0);
   cube::torus(1, 0.45f, 1, 28, 14);
@@ -123,7 +126,7 @@ CONF_CASE(tex_cube_normal_map_sphere, "cube-map texgen-normal", 96, 96) {
   irradianceCube();
   cube::genSTR(GL_NORMAL_MAP);
   glColor4f(0.95f, 0.85f, 0.7f, 1);
-  glTranslatef(0, 0, -3.5f);
+  glTranslatef(-0.14f, 0.08f, -3.5f);
   glRotatef(50, 0.3f, 1, 0.2f);
   cube::sphere(1.25f, 28, 18);
 }
@@ -139,7 +142,7 @@ CONF_CASE(tex_cube_normal_map_torus, "cube-map texgen-normal normals texture-mat
   glMatrixMode(GL_TEXTURE);
   glRotatef(25, 0, 0, 1);
   glMatrixMode(GL_MODELVIEW);
-  glTranslatef(0, 0, -4);
+  glTranslatef(0.11f, 0.16f, -4);
   glRotatef(-45, 1, 0, 0.2f);
   cube::torus(1, 0.45f, 0.6f, 28, 14);
 }
