@@ -144,8 +144,9 @@ CONF_CASE(tex_cube_mipmap_generate, "cube-map mipmap", 192, 128) {
 // the reflected direction is interpolated perspective-correctly, so its differences across a
 // 2x2 quad differ between the quad's rows and columns, and λ (the colour) shows which
 // differences each pixel's quotient-rule derivative takes (lp_build_ddx / ddy are per row and
-// per column, not one per quad).
-CONF_CASE(tex_cube_mipmap_mirror_floor, "cube-map mipmap texgen-reflection", 96, 96) {
+// per column, not one per quad). The second case has an odd height, so llvmpipe's quads (aligned
+// from the top of its y-down buffer) pair other GL rows.
+void mirrorFloor() {
   cube::camera();
   cube::replaceEnv();
   GLuint t = 0;
@@ -165,3 +166,7 @@ CONF_CASE(tex_cube_mipmap_mirror_floor, "cube-map mipmap texgen-reflection", 96,
   glVertex3f(-3, 0, -20);
   glEnd();
 }
+
+CONF_CASE(tex_cube_mipmap_mirror_floor, "cube-map mipmap texgen-reflection", 96, 96) { mirrorFloor(); }
+
+CONF_CASE(tex_cube_mipmap_mirror_floor_odd, "cube-map mipmap texgen-reflection", 96, 95) { mirrorFloor(); }
