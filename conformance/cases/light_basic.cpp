@@ -23,6 +23,7 @@ void camera() {
   glFrustum(-0.6, 0.6, -0.6, 0.6, 1, 30);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);  // closed meshes: the near side wins whatever the strip order
 }
 
 // A sphere of radius r with unit normals (and texture coordinates), triangle strips per stack.
@@ -374,4 +375,61 @@ CONF_CASE(light_state_queries, "lighting", 8, 8) {
   conf::record("light3_enabled", double(glIsEnabled(GL_LIGHT3)));
   conf::record("lighting_enabled", double(glIsEnabled(GL_LIGHTING)));
   conf::record("err_end", double(glGetError()));
+}
+
+// A stress scene at 128x128: a torus under NORMALIZE with six lights of every kind (directional,
+// positional attenuated, spot with exponent), local viewer, high shininess and two-sided
+// lighting, so every rounding of the reference's program shows somewhere on 10k pixels.
+CONF_CASE(light_stress_torus_all_terms, "lighting spot two-side", 128, 128) {
+  camera();
+  glEnable(GL_LIGHTING);
+  glEnable(GL_NORMALIZE);
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+  const GLint amb[4] = {1 << 28, 1 << 27, 1 << 29, 2147483647};
+  glLightModeliv(GL_LIGHT_MODEL_AMBIENT, amb);
+  for (int i = 0; i < 6; ++i) {
+    const GLenum l = GL_LIGHT0 + i;
+    const float a = 1.047f * float(i);
+    glEnable(l);
+    lightv(l, GL_POSITION, 2.5f * std::cos(a), 2.5f * std::sin(a), 1.5f, i % 3 == 0 ? 0.0f : 1.0f);
+    lightv(l, GL_DIFFUSE, 0.3f + 0.1f * float(i % 3), 0.25f, 0.5f - 0.05f * float(i), 1);
+    lightv(l, GL_SPECULAR, 0.6f, 0.6f, 0.5f + 0.1f * float(i & 1), 1);
+    if (i % 3 == 1) {
+      glLightf(l, GL_LINEAR_ATTENUATION, 0.15f);
+      glLightf(l, GL_QUADRATIC_ATTENUATION, 0.05f);
+    }
+    if (i % 3 == 2) {
+      lightv(l, GL_SPOT_DIRECTION, -std::cos(a), -std::sin(a), -0.8f, 0);
+      glLightf(l, GL_SPOT_CUTOFF, 50);
+      glLightf(l, GL_SPOT_EXPONENT, 6);
+    }
+  }
+  materialv(GL_FRONT, GL_SPECULAR, 0.9f, 0.9f, 0.9f, 1);
+  glMaterialf(GL_FRONT, GL_SHININESS, 96);
+  materialv(GL_BACK, GL_DIFFUSE, 0.9f, 0.2f, 0.6f, 1);
+  materialv(GL_BACK, GL_SPECULAR, 0.4f, 0.4f, 0.4f, 1);
+  glMaterialf(GL_BACK, GL_SHININESS, 7);
+  glTranslatef(0, 0, -4);
+  glRotatef(-60, 1, 0, 0);
+  glRotatef(15, 0, 1, 0);
+  glScalef(1.3f, 0.8f, 1.1f);
+  torus(1, 0.45f, 48, 24);
+}
+
+// The same sphere at 128x128 with a shiny positional light, flat-looking high exponents.
+CONF_CASE(light_stress_sphere_shiny, "lighting", 128, 128) {
+  camera();
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_LIGHT1);
+  lightv(GL_LIGHT0, GL_POSITION, -2, 2, 1, 1);
+  lightv(GL_LIGHT1, GL_POSITION, 1, -0.5f, 1, 0);
+  lightv(GL_LIGHT1, GL_DIFFUSE, 0.3f, 0.3f, 0.6f, 1);
+  lightv(GL_LIGHT1, GL_SPECULAR, 0.8f, 0.8f, 1, 1);
+  materialv(GL_FRONT, GL_DIFFUSE, 0.7f, 0.5f, 0.3f, 1);
+  materialv(GL_FRONT, GL_SPECULAR, 1, 1, 1, 1);
+  glMaterialf(GL_FRONT, GL_SHININESS, 128);
+  glTranslatef(0, 0, -3.5f);
+  sphere(1.3f, 64, 48);
 }

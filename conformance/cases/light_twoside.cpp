@@ -18,6 +18,7 @@ void camera() {
   glFrustum(-0.6, 0.6, -0.6, 0.6, 1, 30);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);  // closed meshes: the near side wins whatever the strip order
 }
 
 void lightv(GLenum l, GLenum p, float a, float b, float c, float d) {
@@ -35,7 +36,7 @@ void materialv(GLenum f, GLenum p, float a, float b, float c, float d) {
 void cylinder(float r, float h, int slices, int stacks, bool colors, bool stackColors = false) {
   for (int j = 0; j < stacks; ++j) {
     const float y0 = -h / 2 + h * float(j) / float(stacks), y1 = -h / 2 + h * float(j + 1) / float(stacks);
-    if (stackColors) glColor4f(0.9f - 0.2f * float(j), 0.3f + 0.15f * float(j), 0.6f, 0.5f + 0.1f * float(j));
+    if (stackColors) glColor4f(0.9f - 0.2f * float(j), 0.3f + 0.15f * float(j), 0.6f, 0.52f + 0.1f * float(j));
     glBegin(GL_QUAD_STRIP);
     for (int i = 0; i <= slices; ++i) {
       const float a = 2 * kPi * float(i) / float(slices);

@@ -4,6 +4,8 @@
 #include "lighting/Lighting.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 
 namespace gl_compat {
 namespace {
@@ -181,9 +183,61 @@ GL_COMPAT_LIGHT_FMA_CLONES void lightT(const LightingSetup& s, const Vec4& eye, 
 
 }  // namespace
 
+namespace {
+
+// gallivm's polynomial evaluation (lp_build_polynomial): even and odd coefficients in two
+// Horner chains on x², joined as odd·x + even; plain multiplies and adds.
+float gallivmPolynomial(float x, const float* c, int n) {
+  const float x2 = x * x;
+  float even = 0.0f, odd = 0.0f;
+  bool haveEven = false, haveOdd = false;
+  for (int i = n; i--;) {
+    if (i % 2 == 0) {
+      even = haveEven ? c[i] + x2 * even : c[i];
+      haveEven = true;
+    } else {
+      odd = haveOdd ? c[i] + x2 * odd : c[i];
+      haveOdd = true;
+    }
+  }
+  return haveOdd ? odd * x + even : even;
+}
+
+// log2 as gallivm approximates it (lp_build_log2_approx, LOG_POLY_DEGREE 4): exponent plus
+// y·P(y²), y = (m − 1)/(m + 1) for the mantissa m in [1, 2). x > 0 here.
+float gallivmLog2(float x) {
+  uint32_t bits;
+  std::memcpy(&bits, &x, 4);
+  const float logexp = float(int32_t((bits & 0x7f800000u) >> 23) - 127);
+  const uint32_t mbits = (bits & 0x007fffffu) | 0x3f800000u;
+  float m;
+  std::memcpy(&m, &mbits, 4);
+  const float y = (m - 1.0f) / (m + 1.0f);
+  static const float kLog2Poly[] = {2.88539009343309178325f, 0.961791550404184197881f, 0.577440339438736392009f,
+                                    0.403343858251329912514f, 0.406718052498846252698f};
+  return y * gallivmPolynomial(y * y, kLog2Poly, 5) + logexp;
+}
+
+// exp2 as gallivm approximates it (lp_build_exp2, EXP_POLY_DEGREE 5): x clamped to
+// [−126.99999, 128], 2^floor(x) from the exponent bits times a minimax polynomial of the
+// fraction.
+float gallivmExp2(float x) {
+  x = std::fmax(-126.99999f, std::fmin(128.0f, x));
+  const float ip = std::floor(x);
+  const uint32_t ebits = uint32_t(int32_t(ip) + 127) << 23;
+  float e;
+  std::memcpy(&e, &ebits, 4);
+  static const float kExp2Poly[] = {0.999999925063526176901f, 0.693153073200168932794f, 0.240153617044375388211f,
+                                    0.0558263180532956664775f, 0.00898934009049466391101f, 0.00187757667519147912699f};
+  return e * gallivmPolynomial(x - ip, kExp2Poly, 6);
+}
+
+}  // namespace
+
 float llvmpipePow(float x, float y) {
-  if (x == 0.0f) return y == 0.0f ? 1.0f : 0.0f;  // gallivm's clamped exp2 gives ~2^-127
-  return std::exp2(std::log2(x) * y);
+  if (!(x > 0.0f)) return 0.0f;  // lp_build_pow selects 0 for x == 0
+  if (std::isinf(x)) return y > 0.0f ? x : y < 0.0f ? 0.0f : 1.0f;
+  return gallivmExp2(gallivmLog2(x) * y);
 }
 
 LightingSetup buildLighting(const LightingState& st, bool llvmpipe) {

@@ -19,7 +19,11 @@
 //   the light × material products, the scene colour and the normalised directions computed
 //   once per draw in float, as Mesa's state code does. The spec's f_i differs from LIT only
 //   where n·VP < 0 and n·ĥ > 0 (a highlight beyond the terminator: the spec lights it).
-//   gallivm's exp2/log2 are polynomials within about 1e-7 of the libm ones used here.
+//   POW is gallivm's lp_build_pow: its polynomial log2 (degree 4 in y²) and exp2 (degree 5),
+//   Mesa's coefficients. Which revision of them Mesa 22.3.6 carries (exp2's constant term
+//   0.999999925 or 1.0, plain or fused polynomial steps) no probe could tell: every variant,
+//   and libm's exp2/log2, give the same pixels on every lighting case (flat-shaded meshes
+//   compare each vertex's lit colour unblended: identical).
 //
 // Skip what a scene does not need (issue 6): LightingSetup::fast is set when every enabled
 // light is directional without a spot cone and the shininess of every lit face is 0 (the
@@ -71,7 +75,8 @@ LightingSetup buildLighting(const LightingState& s, bool llvmpipe);
 void lightVertex(const LightingSetup& setup, const Vec4& eye, const Vec3f& normal, const Vec4& color,
                  float* front, float* back, unsigned long long* lightTerms);
 
-// The reference's pow (gallivm lp_build_pow): exp2(log2(x) · y), for x >= 0.
+// The reference's pow (gallivm lp_build_pow): exp2(log2(x) · y) with gallivm's polynomial
+// approximations; 0 for x <= 0.
 float llvmpipePow(float x, float y);
 
 }  // namespace gl_compat

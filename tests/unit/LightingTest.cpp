@@ -7,7 +7,9 @@
 // directional light without specular takes the cheap path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 #include "GLTestUtil.h"
@@ -217,6 +219,20 @@ TEST_P(LightingFormula, CheapPathOnlyForDirectionalLightsWithoutSpecular) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Profiles, LightingFormula, gltest::kProfiles, gltest::profileName);
+
+// The llvmpipe profile's pow (gallivm's polynomial exp2/log2) stays within 2e-6 relative of
+// libm's over the range lighting uses, and is 0 for a base of 0 (lp_build_pow's select).
+TEST(LightingFormula, LlvmpipePowIsCloseToPow) {
+  for (float x = 0.001f; x <= 1.0f; x *= 1.07f)
+    for (float y : {0.5f, 1.0f, 2.0f, 7.5f, 20.0f, 128.0f}) {
+      const float want = std::pow(x, y);
+      if (want < 1e-30f) continue;
+      EXPECT_NEAR(gl_compat::llvmpipePow(x, y) / want, 1.0f, 2e-6f * std::max(1.0f, y)) << x << "^" << y;
+    }
+  EXPECT_EQ(gl_compat::llvmpipePow(0.0f, 3.0f), 0.0f);
+  EXPECT_EQ(gl_compat::llvmpipePow(0.0f, 0.0f), 0.0f);
+  EXPECT_NEAR(gl_compat::llvmpipePow(0.3f, 0.0f), 1.0f, 1e-7f);
+}
 
 // The two formulations agree to float precision where every light is in front of the
 // surface (n·VP > 0: there the spec's f_i and LIT's condition coincide).
