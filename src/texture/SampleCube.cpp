@@ -86,14 +86,20 @@ void sampleQuadCube(const SamplerView& v, const float (&c)[3][4], float (&out)[4
     for (auto& q : p) q = LanePlan{v.magFilter == Filter::Linear, v.baseLevel, v.baseLevel, 0.0f};
   } else {
     ++k.lodQuads;
-    // The quad's differences of the direction (SamplerView.h: lanes of ddx / ddy per profile).
-    const int o = v.yDown ? 2 : 0, ox = v.yDown ? 3 : 1, oy = v.yDown ? 0 : 2;
-    float ddx[3], ddy[3];
-    for (int a = 0; a < 3; ++a) ddx[a] = c[a][ox] - c[a][o], ddy[a] = c[a][oy] - c[a][o];
-    const float n = float(v.level[v.baseLevel].w);
+    // The differences of the direction per row and per column of the quad, as the reference's
+    // ddx / ddy: a pixel's x difference is its row's right minus left pixel, its y difference
+    // its column's lower minus upper pixel in the buffer's row order (SamplerView.h: lanes 2, 3
+    // are the upper row when yDown). Each pixel then carries them through its own face.
+    const int o = v.yDown ? 2 : 0;  // the quad's first pixel (top left when yDown)
     float lambda[4];
-    for (int l = 0; l < 4; ++l)
+    const float n = float(v.level[v.baseLevel].w);
+    for (int l = 0; l < 4; ++l) {
+      const int left = l & 2, right = left + 1;          // this lane's row
+      const int col = l & 1, up = v.yDown ? 2 + col : col, down = v.yDown ? col : 2 + col;
+      float ddx[3], ddy[3];
+      for (int a = 0; a < 3; ++a) ddx[a] = c[a][right] - c[a][left], ddy[a] = c[a][down] - c[a][up];
       lambda[l] = lambdaFinal(v, cubeLambdaBase<kLlvm>(faceDerivative(f[l], ddx), faceDerivative(f[l], ddy), n));
+    }
     if (v.mipmapped) {
       for (int l = 0; l < 4; ++l) p[l] = planLane<kLlvm>(v, lambda[l]);
     } else {
