@@ -433,3 +433,34 @@ CONF_CASE(light_stress_sphere_shiny, "lighting", 128, 128) {
   glTranslatef(0, 0, -3.5f);
   sphere(1.3f, 64, 48);
 }
+
+// glMaterial between glBegin and glEnd: each vertex takes the material in force when it is
+// given, so the colours blend across the triangles that straddle a change (a strip around a
+// sphere's band, the diffuse colour changing every few vertices).
+CONF_CASE(light_material_inside_begin_end, "lighting", 64, 64) {
+  camera();
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  lightv(GL_LIGHT0, GL_POSITION, -0.3f, 0.4f, 1, 0);
+  glTranslatef(0, 0, -3.5f);
+  glRotatef(20, 1, 0, 0);
+  const int slices = 32;
+  for (int j = 0; j < 6; ++j) {
+    const float t0 = kPi * float(j + 1) / 8.0f, t1 = kPi * float(j + 2) / 8.0f;
+    glBegin(GL_QUAD_STRIP);
+    for (int i = 0; i <= slices; ++i) {
+      if (i % 4 == 0) {
+        materialv(GL_FRONT, GL_DIFFUSE, 0.2f + 0.1f * float(j), float(i) / slices, 1.0f - float(i) / slices, 1);
+        glMaterialf(GL_FRONT, GL_SHININESS, float(4 * i));
+        materialv(GL_FRONT, GL_SPECULAR, 0.5f, 0.5f, 0.5f, 1);
+      }
+      const float p = 2 * kPi * float(i) / float(slices);
+      for (float t : {t0, t1}) {
+        const float n[3] = {std::sin(t) * std::cos(p), std::cos(t), std::sin(t) * std::sin(p)};
+        glNormal3f(n[0], n[1], n[2]);
+        glVertex3f(n[0] * 1.3f, n[1] * 1.3f, n[2] * 1.3f);
+      }
+    }
+    glEnd();
+  }
+}

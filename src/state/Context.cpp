@@ -181,8 +181,9 @@ void Context::flushBatch() {
     if (!batch.pos.empty()) reportMissingOnce("rasterization of points and lines");
     return;
   }
-  if (batch.mode == GL_QUADS) {
+  if (batch.mode == GL_QUADS && batch.materials.empty()) {
     // Mesa merges a quads draw only onto one whose vertex count is a multiple of four.
+    // (A batch with glMaterial inside is drawn on its own: its per-vertex materials.)
     if (pending.pos.size() % 4 != 0 ||
         (!pending.pos.empty() && (pending.texUnits != batch.texUnits || pending.hasNormals != batch.hasNormals)))
       drawPending();
@@ -211,6 +212,22 @@ void Context::draw(const VertexBatch& b) {
   currentTriangleHook(&rasterState.hook, &rasterState.hookUser);
   if (rasterRunsGeneric(rasterState.key, rasterState.forceGeneric)) ++stats.genericPathDraws;
   if (rasterState.key.llvmpipeNumerics) ++stats.llvmpipeDraws;
+  if (vertexState.lighting && !b.materials.empty()) {
+    // glMaterial between glBegin and glEnd: one lighting setup per material snapshot.
+    std::vector<LightingSetup> setups(b.materials.size() / 2);
+    LightingState ls = st.light;
+    for (size_t k = 0; k < setups.size(); ++k) {
+      ls.material[0] = b.materials[2 * k];
+      ls.material[1] = b.materials[2 * k + 1];
+      setups[k] = buildLighting(ls, profile == GL_COMPAT_PROFILE_LLVMPIPE);
+    }
+    vertexState.materialSetups = setups.data();
+    vertexState.materialOf = b.materialOf.data();
+    drawBatch(vertexState, rasterState, b);
+    vertexState.materialSetups = nullptr;
+    vertexState.materialOf = nullptr;
+    return;
+  }
   drawBatch(vertexState, rasterState, b);
 }
 

@@ -12,7 +12,8 @@
 //   INVALID_ENUM; a spot exponent outside [0, 128], a cutoff outside [0, 90] other than 180,
 //   a negative attenuation or a shininess outside [0, 128] is INVALID_VALUE;
 // - glLight*, glLightModel*, glColorMaterial and the queries are INVALID_OPERATION between
-//   glBegin and glEnd; glMaterial is allowed there (it is a vertex attribute);
+//   glBegin and glEnd; glMaterial is allowed there (it is a vertex attribute) and applies
+//   from the next vertex on;
 // - glMaterial of a term COLOR_MATERIAL tracks, while it is on, is ignored;
 // - integer queries of colours are (GLint)(2147483647 * c), truncated, unclamped (2.0 reads
 //   INT_MIN, as the reference's conversion overflows); other values truncate (positions,
@@ -119,11 +120,33 @@ void setLightModel(GLenum pname, const float* p) {
   ctx->markDirty(kDirtyLighting);
 }
 
+// glMaterial between glBegin and glEnd applies from the next vertex on (probed): the batch
+// keeps snapshots of the materials and each vertex's snapshot (VertexBatch::materials).
+void snapshotMaterials(Context& c, bool before) {
+  VertexBatch& b = c.batch;
+  const MaterialState* m = c.st.light.material;
+  if (before) {
+    if (!b.materials.empty()) return;
+    b.materials.assign(m, m + 2);  // what the vertices so far were given
+    b.materialOf.assign(b.pos.size(), 0);
+    return;
+  }
+  // No vertex since the last snapshot (or no room for another index): replace it.
+  const size_t last = b.materials.size() / 2 - 1;
+  const bool used = !b.materialOf.empty() && b.materialOf.back() == last;
+  if (!used || b.materials.size() / 2 >= 65535) {
+    b.materials[2 * last] = m[0];
+    b.materials[2 * last + 1] = m[1];
+  } else {
+    b.materials.insert(b.materials.end(), m, m + 2);
+  }
+}
+
 void setMaterial(GLenum face, GLenum pname, const float* p) {
   GLC_CONTEXT_OR_RETURN();
-  // Allowed between glBegin and glEnd (a vertex attribute): it then applies to the whole
-  // batch, where the reference changes it from the next vertex on.
-  if (!ctx->insideBeginEnd()) ctx->flushVertices();
+  // Allowed between glBegin and glEnd (a vertex attribute).
+  const bool inside = ctx->insideBeginEnd();
+  if (!inside) ctx->flushVertices();
   LightingState& s = ctx->st.light;
   uint32_t faces = face == GL_FRONT ? 1u : face == GL_BACK ? 2u : face == GL_FRONT_AND_BACK ? 3u : 0u;
   if (!faces) return ctx->recordError(GL_INVALID_ENUM);
@@ -141,6 +164,7 @@ void setMaterial(GLenum face, GLenum pname, const float* p) {
     case GL_COLOR_INDEXES: terms = 0; break;
     default: return ctx->recordError(GL_INVALID_ENUM);
   }
+  if (inside) snapshotMaterials(*ctx, true);
   const Vec4 v(p[0], p[1], p[2], p[3]);
   for (int f = 0; f < 2; ++f) {
     if (!((faces >> f) & 1u)) continue;
@@ -155,6 +179,7 @@ void setMaterial(GLenum face, GLenum pname, const float* p) {
     if (pname == GL_COLOR_INDEXES)
       for (int k = 0; k < 3; ++k) m.colorIndexes[k] = p[k];
   }
+  if (inside) snapshotMaterials(*ctx, false);
   ctx->markDirty(kDirtyLighting);
 }
 

@@ -16,6 +16,7 @@ inline void vertex4f(float x, float y, float z, float w) {
     const float* n = ctx->st.current.normal;
     b.normal.push_back(Vec3f{n[0], n[1], n[2]});
   }
+  if (!b.materials.empty()) b.materialOf.push_back(uint16_t(b.materials.size() / 2 - 1));
 }
 inline void color4f(float r, float g, float b, float a) {
   if (Context* ctx = Context::current()) {

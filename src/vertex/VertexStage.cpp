@@ -102,7 +102,8 @@ struct Assembler {
       // the reference computes the eye position unfused (probed, TexGen.h).
       Vec4 eye(0.0f);
       Vec3f normal{0, 0, 1};
-      if (vs.needEye) {
+      const LightingSetup& lit = vs.materialSetups ? vs.materialSetups[vs.materialOf[i]] : vs.light;
+      if (vs.needEye || (vs.materialSetups && lit.needEye)) {
         eye = transform(vs.modelview, b.pos[i]);
         ++rs.stats->eyePositionVertices;
       }
@@ -112,9 +113,9 @@ struct Assembler {
       }
       if (vs.lighting) {
         // Lit colours, clamped (§2.14.6), replace the vertex colour (§2.14).
-        lightVertex(vs.light, eye, normal, b.color[i], cv.color, cv.back, &rs.stats->lightTerms);
+        lightVertex(lit, eye, normal, b.color[i], cv.color, cv.back, &rs.stats->lightTerms);
         ++rs.stats->litVertices;
-        if (vs.light.fast) ++rs.stats->litFastVertices;
+        if (lit.fast) ++rs.stats->litFastVertices;
       } else {
         // Colours are clamped to [0,1] per vertex (GL 1.5 §2.14.6, lighting off).
         for (int c = 0; c < 4; ++c) cv.color[c] = clamp01(b.color[i][c]);

@@ -29,11 +29,19 @@ struct VertexBatch {
   // lighting is on or a texgen mode of a unit in use needs eye normals (Context::beginBatch).
   bool hasNormals = false;
   std::vector<Vec3f> normal;
+  // glMaterial between glBegin and glEnd (GL 1.5 §2.14.2: it applies from the next vertex on,
+  // as the reference applies it, probed): the front and back materials in force, as snapshots
+  // (materials[2k] front, [2k+1] back), and each vertex's snapshot k. Both empty when no
+  // glMaterial came inside this glBegin/glEnd: the validated state serves every vertex.
+  std::vector<MaterialState> materials;
+  std::vector<uint16_t> materialOf;
   void clear() {
     pos.clear();
     color.clear();
     tex.clear();
     normal.clear();
+    materials.clear();
+    materialOf.clear();
   }
 };
 
@@ -69,6 +77,10 @@ struct VertexState {
   // choice and culling always agree).
   bool lighting = false;
   LightingSetup light;
+  // Per-vertex materials (VertexBatch::materials): one setup per snapshot, set by
+  // Context::draw for the one draw that needs them, else null.
+  const LightingSetup* materialSetups = nullptr;
+  const uint16_t* materialOf = nullptr;
 };
 
 void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch);

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <vector>
 
 #include "GLTestUtil.h"
 #include "lighting/Lighting.h"
@@ -582,6 +583,29 @@ TEST_P(LightingDraw, ColourMaterialColoursEachVertex) {
   const uint32_t px = ctx.read()[2 * 16 + 2];
   EXPECT_EQ(channel(px, 0), 153);  // 0.5·0.2 + 0.5 = 0.6
   EXPECT_EQ(channel(px, 1), 0);
+}
+
+// glMaterial between glBegin and glEnd applies from the next vertex on (the reference, probed).
+TEST_P(LightingDraw, MaterialInsideBeginEndAppliesFromTheNextVertex) {
+  const float red[4] = {1, 0, 0, 1}, blue[4] = {0, 0, 1, 0.5f};
+  glNormal3f(0, 0, 1);
+  glBegin(GL_TRIANGLES);
+  glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
+  glVertex2f(0, 0); glVertex2f(8, 0); glVertex2f(0, 16);
+  glMaterialfv(GL_FRONT, GL_DIFFUSE, blue);
+  glMaterialf(GL_FRONT, GL_SHININESS, 5);  // a second call before any vertex: one snapshot
+  glVertex2f(8, 0); glVertex2f(16, 0); glVertex2f(16, 16);
+  glEnd();
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  const std::vector<uint32_t> px = ctx.read();
+  EXPECT_EQ(channel(px[1 * 16 + 1], 0), 255);  // red + ambient 0.04
+  EXPECT_EQ(channel(px[1 * 16 + 1], 2), 10);
+  EXPECT_EQ(channel(px[1 * 16 + 14], 0), 10);
+  EXPECT_EQ(channel(px[1 * 16 + 14], 2), 255);
+  EXPECT_EQ(channel(px[1 * 16 + 14], 3), 128);  // the blue material's alpha 0.5
+  float f[4];
+  glGetMaterialfv(GL_FRONT, GL_DIFFUSE, f);  // the state keeps the last one
+  expect4(f, 0, 0, 1, 0.5f);
 }
 
 TEST_P(LightingDraw, NonFiniteLightValuesDoNotCrash) {
