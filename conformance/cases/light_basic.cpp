@@ -464,3 +464,36 @@ CONF_CASE(light_material_inside_begin_end, "lighting", 64, 64) {
     glEnd();
   }
 }
+
+// GL_SEPARATE_SPECULAR_COLOR without texturing: primary and secondary colours summed per
+// fragment by the reference, per vertex (each clamped first) here — the same wherever the
+// clamped sum does not saturate inside a triangle.
+CONF_CASE(light_separate_specular_untextured, "lighting", 64, 64) {
+  camera();
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+  lightv(GL_LIGHT0, GL_POSITION, -0.5f, 0.6f, 1, 0);
+  materialv(GL_FRONT, GL_DIFFUSE, 0.5f, 0.2f, 0.2f, 1);
+  materialv(GL_FRONT, GL_SPECULAR, 0.6f, 0.6f, 0.5f, 1);
+  glMaterialf(GL_FRONT, GL_SHININESS, 20);
+  glTranslatef(0, 0, -3.5f);
+  sphere(1.2f, 32, 24);
+}
+
+// GL_SEPARATE_SPECULAR_COLOR with a MODULATE texture: the highlight is added after texturing
+// (GL 1.5 §3.9). Expected failure until the fragment-side colour sum exists
+// (expected_failures.txt): the specular term is modulated by the texture here.
+CONF_CASE(light_separate_specular_textured, "lighting", 64, 64) {
+  camera();
+  conf::texgenTexture2D(GL_REPEAT);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+  lightv(GL_LIGHT0, GL_POSITION, -0.5f, 0.6f, 1, 0);
+  materialv(GL_FRONT, GL_SPECULAR, 1, 1, 1, 1);
+  glMaterialf(GL_FRONT, GL_SHININESS, 20);
+  glTranslatef(0, 0, -3.5f);
+  sphere(1.2f, 32, 24);
+}
