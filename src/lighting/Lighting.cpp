@@ -4,7 +4,6 @@
 #include "lighting/Lighting.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 
 namespace gl_compat {

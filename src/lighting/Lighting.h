@@ -1,5 +1,5 @@
 // src/lighting/Lighting.h — per-vertex lighting (GL 1.5 §2.14.1, equations 2.4–2.6; SPEC_NOTES
-// 2 and 5): validation (state/Context.cpp) turns the LightingState into a LightingSetup, the
+// 2 for where the separate specular colour is summed, 5.5 for flat shading): validation (state/Context.cpp) turns the LightingState into a LightingSetup, the
 // vertex stage (vertex/VertexStage.cpp) calls lightVertex for each vertex with its eye
 // position, eye normal and colour, and the lit colours replace the vertex colour before
 // clipping, clamped to [0, 1].
