@@ -33,6 +33,7 @@
 #include <utility>
 
 #include "raster/FragmentPipeline.h"
+#include "raster/FusedCores.h"
 #include "raster/Lanes.h"
 #include "raster/Numeric.h"
 #include "raster/Setup.h"
@@ -254,9 +255,27 @@ struct FloatSetup {
   }
 };
 
+// Setup::white: the primary colour is exactly 1 at every pixel. Flat: the provoking colour.
+// Smooth and affine: every colour plane is (1, 0, 0), which both profiles' evaluations,
+// fma(±0, y, fma(±0, x, 1)) and (1 + ±0·x) + ±0·y, give as exactly 1 at any pixel. Perspective
+// colours are multiplied by w and may round below 1.
+bool isWhite(const RasterKey& key, const Setup& s) {
+  for (int c = 0; c < 4; ++c) {
+    if (!key.smooth) {
+      if (s.flat[c] != 1.0f) return false;
+    } else if (key.perspective || s.col[c].c != 1.0f || s.col[c].dx != 0.0f || s.col[c].dy != 0.0f) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // One thread: shade now. Several: keep the set-up (a copy) for the tile workers.
 void shadeOrKeep(const RasterState& rs, const Setup& s, const RasterKey& key) {
-  const CoreFn core = selectCore(key, rs.forceGeneric);
+  CoreFn core = nullptr;
+  // The common textured keys: the fused core (FusedBlock.h; same pixels, fewer operations).
+  if (!rs.forceGeneric && key.texUnits == 1) core = fused::selectFusedCore(key, rs.tex);
+  if (!core) core = selectCore(key, rs.forceGeneric);
   if (rs.binner) {
     rs.binner->add(s, key, core, *rs.fb, *rs.stats);
     return;
@@ -373,6 +392,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
     }
     if (!key.smooth)
       for (int c = 0; c < 4; ++c) s.flat[c] = flatColor[c];
+    s.white = isWhite(key, s);
     for (unsigned m = key.texUnits; m; m &= m - 1) {
       const int u = __builtin_ctz(m);
       // Affine with q = 1 at every vertex: the q plane is exactly (1, 0, 0), so the divide the
@@ -405,6 +425,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
   } else {
     for (int c = 0; c < 4; ++c) s.flat[c] = flatColor[c];
   }
+  s.white = isWhite(key, s);
   for (unsigned m = key.texUnits; m; m &= m - 1) {
     const int u = __builtin_ctz(m);
     if (v0.tex[u][3] == 1.0f && v1.tex[u][3] == 1.0f && v2.tex[u][3] == 1.0f) s.texQ1 |= uint8_t(1u << u);

@@ -27,6 +27,10 @@ struct Setup {
   const struct TextureUniforms* texU = nullptr;  // the draw's samplers (RasterState::tex)
   uint8_t texQ1 = 0;         // exact profile: bit u set when q = 1 at all three vertices (no divide)
   float flat[4];
+  // The primary colour is exactly (1, 1, 1, 1) at every pixel: flat white, or smooth planes that
+  // are (1, 0, 0) in an affine triangle (both profiles evaluate those to exactly 1). The fused
+  // cores then skip the colour and, for 8-bit texels, the float environment (FusedBlock.h).
+  bool white = false;
   int yFlip = 0;             // llvmpipe numerics: planes take y-down rows yFlip - py
 };
 static_assert(std::is_trivially_copyable_v<Setup>);
