@@ -2,16 +2,27 @@
 # Debian's OSMesa (bench_ref), and run_bench.py, which times both in separate processes.
 #
 #   cmake --build BUILD --target bench    runs the full benchmark (never part of `all` or ctest),
-#                                         leaving BUILD/bench/results.json and results.md
+#                                         leaving BUILD/bench/results.json, results.md, the PNG
+#                                         plots, images/ (every rendered image and the truths as
+#                                         PNG) and truth/ (the ground-truth cache)
 #   ctest -L bench                        only the smoke test: every scene runs and prints JSON
 include(${PROJECT_SOURCE_DIR}/cmake/DualBuild.cmake)
 
-gl_compat_dual_program(bench SOURCES BenchMain.cpp Scenes.cpp)
+gl_compat_dual_program(bench SOURCES BenchMain.cpp Scenes.cpp SceneDesc.cpp)
+
+# bench_truth: the ground truth of each scene (SceneDesc.cpp evaluated in double, no GL at all)
+# and the error metrics of rendered images against it; reads and writes images with OpenImageIO.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+add_executable(bench_truth TruthMain.cpp Truth.cpp SceneDesc.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(bench_truth PRIVATE PkgConfig::OIIO Threads::Threads)
+target_compile_options(bench_truth PRIVATE ${GL_COMPAT_WARNINGS})
 
 # bench_ref does not exist in sanitizer builds or without Debian's OSMesa; run_bench.py then
 # measures our side alone and says so.
-set(BENCH_ARGS --ours $<TARGET_FILE:bench_ours> --out ${CMAKE_CURRENT_BINARY_DIR}/results.json)
-set(BENCH_DEPENDS bench_ours)
+set(BENCH_ARGS --ours $<TARGET_FILE:bench_ours> --truth $<TARGET_FILE:bench_truth>
+    --out ${CMAKE_CURRENT_BINARY_DIR}/results.json)
+set(BENCH_DEPENDS bench_ours bench_truth)
 if(TARGET bench_ref)
   list(APPEND BENCH_ARGS --ref $<TARGET_FILE:bench_ref>)
   list(APPEND BENCH_DEPENDS bench_ref)
@@ -21,7 +32,7 @@ add_custom_target(bench
   DEPENDS ${BENCH_DEPENDS}
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   USES_TERMINAL
-  COMMENT "Benchmark: gl_compat against llvmpipe and softpipe (bench/results.md)")
+  COMMENT "Benchmark: gl_compat against llvmpipe and softpipe, time and error against the ground truth (bench/results.md)")
 
 # No timing in tests: this only proves the bench code still builds, runs and speaks JSON.
 add_test(NAME bench_smoke
