@@ -101,8 +101,16 @@ struct Footprint {
 };
 GL_COMPAT_AVX2_INLINE Footprint footprint(const LevelView& L, const Taps& x, const Taps& y) {
   const I8 r0 = mulLo(y.i0, isplat(L.w)), r1 = mulLo(y.i1, isplat(L.w));
-  return Footprint{gather(L.texels, add(r0, x.i0)), gather(L.texels, add(r0, x.i1)),
-                   gather(L.texels, add(r1, x.i0)), gather(L.texels, add(r1, x.i1))};
+  Footprint f;
+  // By pairs when no lane's x pair wraps or is clamped (SampleSimd.h footprint4), else by texel.
+  if (maskBits(eq(x.i1, add(x.i0, isplat(1)))) == 0xFFu) {
+    gatherPairs(L.texels, add(r0, x.i0), f.t00, f.t10);
+    gatherPairs(L.texels, add(r1, x.i0), f.t01, f.t11);
+  } else {
+    f = Footprint{gather(L.texels, add(r0, x.i0)), gather(L.texels, add(r0, x.i1)), gather(L.texels, add(r1, x.i0)),
+                  gather(L.texels, add(r1, x.i1))};
+  }
+  return f;
 }
 
 GL_COMPAT_AVX2_INLINE VU8x16 bytes(__m128i v) { return reinterpret_cast<VU8x16>(v); }
@@ -196,9 +204,23 @@ GL_COMPAT_AVX2_INLINE void planBlock(const SamplerView& v, F8 s, F8 t, bool live
   _mm256_store_ps(tv, t.v);
   const float cA[3][4] = {{sv[0], sv[1], sv[4], sv[5]}, {tv[0], tv[1], tv[4], tv[5]}, {0, 0, 0, 0}};
   const float cB[3][4] = {{sv[2], sv[3], sv[6], sv[7]}, {tv[2], tv[3], tv[6], tv[7]}, {0, 0, 0, 0}};
+  static_assert(sample::isMipmap(MinF), "a λ per quad (SampleQuad.h planQuad's mipmapped branch)");
+  constexpr bool kLlvm = A != Arith::Exact;
   SampleCounters scratch;
-  pA = sample::planQuad<2, MinF, Filter::Linear, A>(v, cA, liveA ? k : scratch);
-  pB = sample::planQuad<2, MinF, Filter::Linear, A>(v, cB, liveB ? k : scratch);
+  SampleCounters& kA = liveA ? k : scratch;
+  SampleCounters& kB = liveB ? k : scratch;
+  ++kA.lodQuads;
+  const float lambdaA = sample::quadLambda<2, kLlvm>(v, cA);
+  pA = sample::planForLambda<MinF, Filter::Linear, A>(v, lambdaA, kA);
+  // λ depends on the quad's coordinate differences alone (SampleLod.h quadDerivatives, squared,
+  // so ±0 alike): when quad B's equal quad A's — everywhere in an affine mapping, nearly
+  // everywhere in a perspective one — its λ is A's, without a second log2.
+  const int o = v.yDown ? 2 : 0, ox = v.yDown ? 3 : 1, oy = v.yDown ? 0 : 2;
+  bool same = true;
+  for (int c = 0; c < 2; ++c)
+    same = same && cA[c][ox] - cA[c][o] == cB[c][ox] - cB[c][o] && cA[c][oy] - cA[c][o] == cB[c][oy] - cB[c][o];
+  ++kB.lodQuads;
+  pB = sample::planForLambda<MinF, Filter::Linear, A>(v, same ? lambdaA : sample::quadLambda<2, kLlvm>(v, cB), kB);
 }
 
 constexpr unsigned kQuadALanes = 0x33, kQuadBLanes = 0xCC;

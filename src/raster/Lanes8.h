@@ -74,6 +74,19 @@ GL_COMPAT_AVX2_INLINE I8 gather(const uint8_t* base, I8 idx) {
   return {_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), idx.v, 4)};
 }
 
+// The word pairs base[idx[i]], base[idx[i] + 1] (the horizontal pair of a bilinear footprint):
+// eight 64-bit loads instead of sixteen 32-bit ones, split into the left and the right words.
+// Every idx[i] + 1 must be inside the array.
+GL_COMPAT_AVX2_INLINE void gatherPairs(const uint8_t* base, I8 idx, I8& left, I8& right) {
+  const long long* b = reinterpret_cast<const long long*>(base);
+  const __m256i g0 = _mm256_i32gather_epi64(b, _mm256_castsi256_si128(idx.v), 4);       // l0 r0 .. l3 r3
+  const __m256i g1 = _mm256_i32gather_epi64(b, _mm256_extracti128_si256(idx.v, 1), 4);  // l4 r4 .. l7 r7
+  const __m256i perm = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+  const __m256i p0 = _mm256_permutevar8x32_epi32(g0, perm), p1 = _mm256_permutevar8x32_epi32(g1, perm);
+  left.v = _mm256_permute2x128_si256(p0, p1, 0x20);
+  right.v = _mm256_permute2x128_si256(p0, p1, 0x31);
+}
+
 // Four words at row0[0..3] (lanes 0..3) and row1[0..3] (lanes 4..7).
 GL_COMPAT_AVX2_INLINE I8 loadRows(const uint32_t* row0, const uint32_t* row1) {
   return {_mm256_setr_m128i(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row0)),

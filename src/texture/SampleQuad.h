@@ -53,31 +53,38 @@ struct QuadPlan {
   float frac;
 };
 
-template <int D, Filter MinF, Filter MagF, Arith A>
-inline QuadPlan planQuad(const SamplerView& v, const float (&c)[3][4], SampleCounters& k) {
+// The plan of a quad whose λ is known (planQuad after its λ; counts mipQuads).
+template <Filter MinF, Filter MagF, Arith A>
+inline QuadPlan planForLambda(const SamplerView& v, float lambda, SampleCounters& k) {
   constexpr bool kLlvm = A != Arith::Exact;
   constexpr bool kMip = isMipmap(MinF);
   constexpr bool kMinLinear = innerLinear(MinF);
   constexpr bool kMagLinear = MagF == Filter::Linear;
+  if (lambda <= switchPoint(kLlvm, MinF, MagF)) return QuadPlan{kMagLinear, v.baseLevel, v.baseLevel, 0.0f};
+  if constexpr (!kMip) {
+    return QuadPlan{kMinLinear, v.baseLevel, v.baseLevel, 0.0f};
+  } else if constexpr (!mipLinear(MinF)) {
+    const int d = nearestMipLevel(kLlvm, lambda, v.baseLevel, v.maxLevel, v.nearestTiesUp);
+    if (d != v.baseLevel) ++k.mipQuads;
+    return QuadPlan{kMinLinear, d, d, 0.0f};
+  } else {
+    const MipPair p = linearMipLevels(lambda, v.baseLevel, v.maxLevel);
+    if (p.d2 != v.baseLevel) ++k.mipQuads;  // d2 > d1 ≥ base, or d1 = d2 = q
+    return QuadPlan{kMinLinear, p.d1, p.d2, p.frac};
+  }
+}
+
+template <int D, Filter MinF, Filter MagF, Arith A>
+inline QuadPlan planQuad(const SamplerView& v, const float (&c)[3][4], SampleCounters& k) {
+  constexpr bool kMinLinear = innerLinear(MinF);
+  constexpr bool kMagLinear = MagF == Filter::Linear;
   // A non-mipmapped texture whose filters agree needs no λ (issue 3 "skip what a scene doesn't
   // need"): one filter on the base level.
-  if constexpr (!kMip && kMinLinear == kMagLinear) {
+  if constexpr (!isMipmap(MinF) && kMinLinear == kMagLinear) {
     return QuadPlan{kMagLinear, v.baseLevel, v.baseLevel, 0.0f};
   } else {
     ++k.lodQuads;
-    const float lambda = quadLambda<D, kLlvm>(v, c);
-    if (lambda <= switchPoint(kLlvm, MinF, MagF)) return QuadPlan{kMagLinear, v.baseLevel, v.baseLevel, 0.0f};
-    if constexpr (!kMip) {
-      return QuadPlan{kMinLinear, v.baseLevel, v.baseLevel, 0.0f};
-    } else if constexpr (!mipLinear(MinF)) {
-      const int d = nearestMipLevel(kLlvm, lambda, v.baseLevel, v.maxLevel, v.nearestTiesUp);
-      if (d != v.baseLevel) ++k.mipQuads;
-      return QuadPlan{kMinLinear, d, d, 0.0f};
-    } else {
-      const MipPair p = linearMipLevels(lambda, v.baseLevel, v.maxLevel);
-      if (p.d2 != v.baseLevel) ++k.mipQuads;  // d2 > d1 ≥ base, or d1 = d2 = q
-      return QuadPlan{kMinLinear, p.d1, p.d2, p.frac};
-    }
+    return planForLambda<MinF, MagF, A>(v, quadLambda<D, A != Arith::Exact>(v, c), k);
   }
 }
 
