@@ -23,3 +23,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/install/InstallTest.cmake)
 
 # GLU mipmaps byte for byte against Debian's libGLU.
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/glu ${CMAKE_CURRENT_BINARY_DIR}/glu)
+
+# Stress tests (issue 5): numerical stability at the extremes, label `stress`.
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/stress ${CMAKE_CURRENT_BINARY_DIR}/stress)
