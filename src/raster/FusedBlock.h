@@ -54,7 +54,7 @@ inline ByteEnv byteEnv(const EnvFastPath& f, bool white) {
 
 template <class K, class Samp>
 GL_COMPAT_AVX2_INLINE void shadeBlock(const K& key, const Setup& s, Framebuffer& fb, int qx, int qy, unsigned mA,
-                                      unsigned mB, const ByteEnv& be, LocalStats& st) {
+                                      unsigned mB, const ByteEnv& be, LodCache& lod, LocalStats& st) {
   using fragment::kLaneCount;
   constexpr bool kLlvm = K::llvmpipe();
   st.quads += 2;
@@ -127,7 +127,7 @@ GL_COMPAT_AVX2_INLINE void shadeBlock(const K& key, const Setup& s, Framebuffer&
     return packUnorm8(rgba[0], rgba[1], rgba[2], rgba[3]);
   };
   if constexpr (Samp::kArith == Arith::LlvmAos) {
-    const I8 texel = Samp::sample(view, sc, tc, lA != 0, lB != 0, counters);
+    const I8 texel = Samp::sample(view, sc, tc, lA != 0, lB != 0, counters, lod);
     if (be.on) {
       px = bor(band(texel, isplat(int(be.keep))), isplat(int(be.set)));
     } else {
@@ -141,7 +141,7 @@ GL_COMPAT_AVX2_INLINE void shadeBlock(const K& key, const Setup& s, Framebuffer&
     }
   } else {
     F8 tex[4];
-    Samp::sample(view, sc, tc, lA != 0, lB != 0, counters, tex);
+    Samp::sample(view, sc, tc, lA != 0, lB != 0, counters, lod, tex);
     px = env(tex);
   }
   st.lodQuads += counters.lodQuads;
@@ -157,6 +157,7 @@ template <class K, class Samp>
 GL_COMPAT_AVX2_INLINE void fusedRasterCore(const K& key, const Setup& s, Framebuffer& fb, LocalStats& st) {
   constexpr int kBlock = 8;
   const ByteEnv be = Samp::kArith == Arith::LlvmAos ? byteEnv(s.texU->env[0].fast, s.white) : ByteEnv{};
+  LodCache lod;
   const int qx0 = s.x0 & ~1, qy0 = s.y0 & ~1;
   for (int by = s.y0 & ~(kBlock - 1); by < s.y1; by += kBlock) {
     for (int bx = s.x0 & ~(kBlock - 1); bx < s.x1; bx += kBlock) {
@@ -191,7 +192,7 @@ GL_COMPAT_AVX2_INLINE void fusedRasterCore(const K& key, const Setup& s, Framebu
           const unsigned mA = quadMask(qx);
           const unsigned mB = qx + 2 < xEnd ? quadMask(qx + 2) : 0u;
           if (mA && mB && qx + 3 < fb.width) {
-            shadeBlock<K, Samp>(key, s, fb, qx, qy, mA, mB, be, st);
+            shadeBlock<K, Samp>(key, s, fb, qx, qy, mA, mB, be, lod, st);
           } else {
             if (mA) fragment::shadeQuad(key, s, fb, qx, qy, mA, st);
             if (mB) fragment::shadeQuad(key, s, fb, qx + 2, qy, mB, st);

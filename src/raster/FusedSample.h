@@ -196,9 +196,16 @@ GL_COMPAT_AVX2_INLINE void levelFloat(const LevelView& L, F8 s, F8 t, F8 (&o)[4]
 
 // The two quads' plans (SampleQuad.h planQuad, on each quad's lanes in its lane order 0..3); a
 // quad with no live lane counts into a scratch counter, as the 4-lane pipeline never samples it.
+// The last λ computed in a core call and the coordinate differences it came from (see planBlock).
+struct LodCache {
+  float d[4] = {0, 0, 0, 0};
+  float lambda = 0;
+  bool valid = false;
+};
+
 template <Filter MinF, Arith A>
 GL_COMPAT_AVX2_INLINE void planBlock(const SamplerView& v, F8 s, F8 t, bool liveA, bool liveB, SampleCounters& k,
-                                     sample::QuadPlan& pA, sample::QuadPlan& pB) {
+                                     LodCache& cache, sample::QuadPlan& pA, sample::QuadPlan& pB) {
   alignas(32) float sv[8], tv[8];
   _mm256_store_ps(sv, s.v);
   _mm256_store_ps(tv, t.v);
@@ -209,18 +216,24 @@ GL_COMPAT_AVX2_INLINE void planBlock(const SamplerView& v, F8 s, F8 t, bool live
   SampleCounters scratch;
   SampleCounters& kA = liveA ? k : scratch;
   SampleCounters& kB = liveB ? k : scratch;
-  ++kA.lodQuads;
-  const float lambdaA = sample::quadLambda<2, kLlvm>(v, cA);
-  pA = sample::planForLambda<MinF, Filter::Linear, A>(v, lambdaA, kA);
-  // λ depends on the quad's coordinate differences alone (SampleLod.h quadDerivatives, squared,
-  // so ±0 alike): when quad B's equal quad A's — everywhere in an affine mapping, nearly
-  // everywhere in a perspective one — its λ is A's, without a second log2.
+  // λ depends on the quad's coordinate differences alone (SampleLod.h quadDerivatives: (c[ox] −
+  // c[o])·size, squared, so ±0 alike): a quad whose differences equal those of the last λ
+  // computed — everywhere in an affine mapping, nearly everywhere along a perspective row — has
+  // that λ, without another log2.
   const int o = v.yDown ? 2 : 0, ox = v.yDown ? 3 : 1, oy = v.yDown ? 0 : 2;
-  bool same = true;
-  for (int c = 0; c < 2; ++c)
-    same = same && cA[c][ox] - cA[c][o] == cB[c][ox] - cB[c][o] && cA[c][oy] - cA[c][o] == cB[c][oy] - cB[c][o];
+  auto lambdaOf = [&](const float (&c)[3][4]) GL_COMPAT_AVX2_LAMBDA {
+    const float d[4] = {c[0][ox] - c[0][o], c[0][oy] - c[0][o], c[1][ox] - c[1][o], c[1][oy] - c[1][o]};
+    if (cache.valid && d[0] == cache.d[0] && d[1] == cache.d[1] && d[2] == cache.d[2] && d[3] == cache.d[3])
+      return cache.lambda;
+    cache.lambda = sample::quadLambda<2, kLlvm>(v, c);
+    for (int i = 0; i < 4; ++i) cache.d[i] = d[i];
+    cache.valid = true;
+    return cache.lambda;
+  };
+  ++kA.lodQuads;
+  pA = sample::planForLambda<MinF, Filter::Linear, A>(v, lambdaOf(cA), kA);
   ++kB.lodQuads;
-  pB = sample::planForLambda<MinF, Filter::Linear, A>(v, same ? lambdaA : sample::quadLambda<2, kLlvm>(v, cB), kB);
+  pB = sample::planForLambda<MinF, Filter::Linear, A>(v, lambdaOf(cB), kB);
 }
 
 constexpr unsigned kQuadALanes = 0x33, kQuadBLanes = 0xCC;
@@ -230,12 +243,13 @@ template <Filter MinF, WrapClass WC>
 struct AosSampler {
   static constexpr Arith kArith = Arith::LlvmAos;
   template <class Counters>
-  GL_COMPAT_AVX2_INLINE static I8 sample(const SamplerView& v, F8 s, F8 t, bool liveA, bool liveB, Counters& k) {
+  GL_COMPAT_AVX2_INLINE static I8 sample(const SamplerView& v, F8 s, F8 t, bool liveA, bool liveB, Counters& k,
+                                          LodCache& cache) {
     if constexpr (MinF == Filter::Linear) {
       return levelAos<WC>(v.level[v.baseLevel], s, t);
     } else {
       sample::QuadPlan pA, pB;
-      planBlock<MinF, kArith>(v, s, t, liveA, liveB, k, pA, pB);
+      planBlock<MinF, kArith>(v, s, t, liveA, liveB, k, cache, pA, pB);
       auto run = [&](const sample::QuadPlan& p, int wA, int wB) GL_COMPAT_AVX2_LAMBDA {
         I8 r = levelAos<WC>(v.level[p.d1], s, t);
         if (p.d2 != p.d1) r = lerpPacked(r, levelAos<WC>(v.level[p.d2], s, t), wA, wB);
@@ -255,13 +269,13 @@ struct ExactSampler {
   static constexpr Arith kArith = Arith::Exact;
   template <class Counters>
   GL_COMPAT_AVX2_INLINE static void sample(const SamplerView& v, F8 s, F8 t, bool liveA, bool liveB, Counters& k,
-                                           F8 (&out)[4]) {
+                                           LodCache& cache, F8 (&out)[4]) {
     F8 acc[4];
     if constexpr (MinF == Filter::Linear) {
       levelFloat<WC>(v.level[v.baseLevel], s, t, acc);
     } else {
       sample::QuadPlan pA, pB;
-      planBlock<MinF, kArith>(v, s, t, liveA, liveB, k, pA, pB);
+      planBlock<MinF, kArith>(v, s, t, liveA, liveB, k, cache, pA, pB);
       auto run = [&](const sample::QuadPlan& p, F8 frac, F8 (&o)[4]) GL_COMPAT_AVX2_LAMBDA {
         levelFloat<WC>(v.level[p.d1], s, t, o);
         if (p.d2 != p.d1) {
@@ -280,7 +294,9 @@ struct ExactSampler {
         for (int c = 0; c < 4; ++c) acc[c] = select(quadA, acc[c], b[c]);
       }
     }
-    for (int c = 0; c < 4; ++c) out[c] = div(acc[c], splat(255.0f));
+    // acc is in [0, 255]: bilinear and mip lerps a + w·(b − a), w in [0, 1], stay between their
+    // ends in float (w·(b − a) rounds to at most |b − a|), so div255 is the quotient's bits.
+    for (int c = 0; c < 4; ++c) out[c] = div255(acc[c]);
   }
 };
 

@@ -44,6 +44,15 @@ GL_COMPAT_AVX2_INLINE F8 max(F8 a, F8 b) { return {_mm256_max_ps(a.v, b.v)}; }  
 GL_COMPAT_AVX2_INLINE F8 floor(F8 a) { return {_mm256_round_ps(a.v, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)}; }
 // a*b + c rounded once (Lanes.h fmaExact).
 GL_COMPAT_AVX2_INLINE F8 fmaExact(F8 a, F8 b, F8 c) { return {_mm256_fmadd_ps(a.v, b.v, c.v)}; }
+// x / 255, correctly rounded, for every float x in [+0, 255] without a divide: q = x·fl(1/255),
+// then one correction q + fl(1/255)·(x − q·255) with the residual exact in a fused multiply-add.
+// Bit-identical to the IEEE quotient on that whole domain (FusedPathTest checks every one of its
+// 1.1·10⁹ floats); the exact profile's filtered 0..255 values never leave it (SampleQuad.h finish).
+GL_COMPAT_AVX2_INLINE F8 div255(F8 x) {
+  const __m256 r = _mm256_set1_ps(1.0f / 255.0f);
+  const __m256 q = _mm256_mul_ps(x.v, r);
+  return {_mm256_fmadd_ps(_mm256_fnmadd_ps(q, _mm256_set1_ps(255.0f), x.v), r, q)};
+}
 // Lanes.h clamp01: max(v, 0) then min(., 1), NaN -> 0.
 GL_COMPAT_AVX2_INLINE F8 clamp01(F8 v) { return min(max(v, splat(0.0f)), splat(1.0f)); }
 // Round half to even (cvtps2dq), Lanes.h roundToU32 / NearestInt.

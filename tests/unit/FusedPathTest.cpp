@@ -17,6 +17,7 @@
 
 #include "GLTestUtil.h"
 #include "raster/FusedCores.h"
+#include "raster/Lanes8.h"
 #include "texture/SampleFilter.h"
 #include "texture/SampleTable.h"
 
@@ -205,6 +206,30 @@ TEST(FusedPathBytes, ModulateByWhiteKeepsEveryByte) {
     EXPECT_EQ(std::nearbyint(scaled), float(b)) << "byte " << b;
     EXPECT_EQ(t, float(b) / 255.0f) << "byte " << b;  // and the unpack is the correctly rounded quotient
   }
+}
+
+// lanes8::div255 (the exact profile's / 255 without a divide) against the IEEE quotient for every
+// float from +0 to 255 (all 1.1·10⁹ bit patterns; about half a second). Returns the mismatches.
+__attribute__((target("avx2,fma"))) uint64_t div255Mismatches() {
+  using namespace gl_compat::lanes8;
+  uint64_t bad = 0;
+  constexpr uint32_t kLast = 0x437F0000u;  // 255.0f
+  for (uint32_t u = 0; u <= kLast; u += 8) {
+    const __m256i bits = _mm256_add_epi32(_mm256_set1_epi32(int(u)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    const F8 x{_mm256_castsi256_ps(bits)};
+    const __m256i ne = _mm256_xor_si256(_mm256_castps_si256(_mm256_div_ps(x.v, _mm256_set1_ps(255.0f))),
+                                        bitsOf(div255(x)).v);
+    if (!_mm256_testz_si256(ne, ne)) {
+      alignas(32) uint32_t o[8];
+      _mm256_store_si256(reinterpret_cast<__m256i*>(o), ne);
+      for (uint32_t k = 0; k < 8; ++k) bad += o[k] != 0 && u + k <= kLast;
+    }
+  }
+  return bad;
+}
+TEST(FusedPathDivide, Div255IsTheQuotientOnTheWholeFilterRange) {
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) GTEST_SKIP() << "no AVX2/FMA";
+  EXPECT_EQ(div255Mismatches(), 0u);
 }
 
 // End to end: a 256 x 1 texture holding every byte value in every channel, read at its texel
