@@ -27,6 +27,58 @@ inline float fastLog2(float x) {
   return float(e - 1) + m;
 }
 
+// float(½·log2(m)) for a double m: the exact profile's λ before bias (lambdaBaseExact), the bits
+// of libm's log2 without calling it where that is provable. m = 2^e·x, x in [1, 2), is split at
+// the centre c of x's 1/256 bucket: log2 m = e + log2 c + log2(1 + r), r = x·(1/c) − 1, |r| <
+// 2^−9, the last term by its series to r⁵ (truncation below 10^−17). Its error against the true
+// value, and libm's own (≤ 1 ulp), together stay below eps; when no float rounding boundary (a
+// midpoint between two floats) lies within eps of ½·L, ½·log2(m) from libm rounds to the same
+// float as ½·L, which is returned. Near a boundary, for |½·L| < 2^−8 (fine float spacing) and for
+// m not a positive normal number, libm decides, so the result is always libm's (SamplerTest
+// compares millions of values).
+struct HalfLog2Table {
+  double invC[256], log2C[256];
+  HalfLog2Table() {
+    for (int i = 0; i < 256; ++i) {
+      const double c = 1.0 + (i + 0.5) / 256.0;
+      invC[i] = 1.0 / c;
+      log2C[i] = std::log2(c);
+    }
+  }
+};
+inline const HalfLog2Table kHalfLog2Table;
+
+inline float halfLog2ToFloat(double m) {
+  uint64_t b;
+  std::memcpy(&b, &m, 8);
+  const int biased = int(b >> 52);  // sign bit included: negative m has biased ≥ 2048
+  if (biased <= 0 || biased >= 2047) return float(0.5 * std::log2(m));
+  const int e = biased - 1023;
+  const int i = int((b >> 44) & 0xFFu);
+  const uint64_t xb = (b & 0x000FFFFFFFFFFFFFull) | 0x3FF0000000000000ull;
+  double x;
+  std::memcpy(&x, &xb, 8);
+  const double r = x * kHalfLog2Table.invC[i] - 1.0;
+  // ln(1 + r) = r − r²/2 + r³/3 − r⁴/4 + r⁵/5 (Horner), then / ln 2.
+  const double ln1p = r * (1.0 + r * (-0.5 + r * (1.0 / 3.0 + r * (-0.25 + r * 0.2))));
+  const double L = double(e) + (kHalfLog2Table.log2C[i] + ln1p * 1.4426950408889634);
+  const double y = 0.5 * L;
+  const float f = float(y);
+  const double ay = y < 0 ? -y : y;
+  if (ay < 0x1p-8) return float(0.5 * std::log2(m));
+  const double eps = 1e-13 + ay * 1e-14;
+  uint32_t fb;
+  std::memcpy(&fb, &f, 4);
+  const uint32_t ub = fb + 1u, db = fb - 1u;  // |f| ≥ 2^−8: both neighbours are normal, same sign
+  float fu, fd;
+  std::memcpy(&fu, &ub, 4);
+  std::memcpy(&fd, &db, 4);
+  const double m1 = (double(f) + double(fu)) * 0.5, m2 = (double(f) + double(fd)) * 0.5;
+  const double d1 = y > m1 ? y - m1 : m1 - y, d2 = y > m2 ? y - m2 : m2 - y;
+  if (d1 <= eps || d2 <= eps) return float(0.5 * std::log2(m));
+  return f;
+}
+
 // The quad's finite differences of the coordinates, in texels of the base level (u = w_b·s ...):
 // ddx = lane1 − lane0, ddy = lane2 − lane0, or with yDown (llvmpipe's TL-origin quad, see
 // SamplerView.h) ddx = lane3 − lane2, ddy = lane0 − lane2. The difference is taken on s, then
@@ -56,7 +108,7 @@ inline float lambdaBaseExact(const SamplerView& v, const float (&c)[3][4]) {
     sy += double(dy[k]) * dy[k];
   }
   const double m = sx > sy ? sx : sy;
-  return float(0.5 * std::log2(m));
+  return halfLog2ToFloat(m);
 }
 
 // llvmpipe (lp_build_rho without rho_approx, lp_build_lod_selector): ρ² summed in float in the

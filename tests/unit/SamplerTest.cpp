@@ -101,6 +101,42 @@ TEST(SamplerLod, FastLog2IsPiecewiseLinear) {
   EXPECT_TRUE(std::isfinite(sample::fastLog2(std::nanf(""))));
 }
 
+// SampleLod.h halfLog2ToFloat is float(½·log2(m)) with libm's log2, bit for bit: over random
+// magnitudes of 2^±80 (ρ² of float derivatives), values near powers of two and near 1, and the
+// special cases (0, subnormal, negative, ±Inf, NaN).
+TEST(SamplerHalfLog2, BitIdenticalToLibm) {
+  auto same = [](double m) {
+    const float a = sample::halfLog2ToFloat(m), b = float(0.5 * std::log2(m));
+    uint32_t ab, bb;
+    std::memcpy(&ab, &a, 4);
+    std::memcpy(&bb, &b, 4);
+    return ab == bb || (a != a && b != b);
+  };
+  uint64_t s = 12345;
+  auto next = [&] {
+    s += 0x9E3779B97F4A7C15ull;
+    uint64_t z = (s ^ (s >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  int bad = 0;
+  for (int i = 0; i < 2000000; ++i) {
+    const double u = double(next() >> 11) * 0x1p-53;
+    const double m = std::exp2(u * 160.0 - 80.0);
+    if (!same(m) && ++bad <= 5) ADD_FAILURE() << "m = " << m;
+    const double f = double(float(m));  // a float's square, as the derivatives give
+    if (!same(f * f) && ++bad <= 5) ADD_FAILURE() << "m = " << f * f;
+  }
+  for (int e = -1074; e <= 1023; ++e)
+    for (double k : {1.0, 1.0 + 0x1p-52, 1.0 - 0x1p-53, 1.5, 1.9999999})
+      if (!same(std::ldexp(k, e)) && ++bad <= 5) ADD_FAILURE() << "m = 2^" << e << " * " << k;
+  for (double m : {0.0, -0.0, -1.0, 0x1p-1074, 0x1p-1022, std::numeric_limits<double>::infinity(),
+                   -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(), 1.0,
+                   1.0 + 1e-9, 1.0 - 1e-9, 2.0, 4.0, 8.0000001})
+    if (!same(m) && ++bad <= 5) ADD_FAILURE() << "m = " << m;
+  EXPECT_EQ(bad, 0);
+}
+
 class SamplerLambda : public ::testing::Test {
  protected:
   TextureObject t = makeTex(kTex2D, 64, 64, 1, 7, [](int, int, int, int) { return grey(0); });
