@@ -163,10 +163,13 @@ GL_COMPAT_AVX2_INLINE I8 lerpPacked(I8 p, I8 q, int wA, int wB) {
 }
 
 GL_COMPAT_AVX2_INLINE F8 lerp(F8 a, F8 b, F8 w) { return add(a, mul(w, sub(b, a))); }
+// Channel C of each lane's packed RGBA8 texel as a float 0..255: a mask, a shift or (the middle
+// channels) one byte shuffle to the low byte, zeros elsewhere — the same integer either way.
 template <int C>
 GL_COMPAT_AVX2_INLINE F8 channelF(I8 t) {
-  if constexpr (C == 3) return toFloat(shiftRightLogical<24>(t));
-  else return toFloat(band(shiftRightLogical<8 * C>(t), isplat(255)));
+  if constexpr (C == 0) return toFloat(band(t, isplat(255)));
+  else if constexpr (C == 3) return toFloat(shiftRightLogical<24>(t));
+  else return toFloat(byteToLane<C>(t));
 }
 
 // One level, bilinear, float path on 0..255 values (SampleSimd.h levelFloat2DImpl's lerps: x on

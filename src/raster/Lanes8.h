@@ -75,6 +75,15 @@ GL_COMPAT_AVX2_INLINE I8 shiftRightArith(I8 a) { return {_mm256_srai_epi32(a.v, 
 template <int N>
 GL_COMPAT_AVX2_INLINE I8 shiftRightLogical(I8 a) { return {_mm256_srli_epi32(a.v, N)}; }
 
+// Byte C of each lane moved to the lane's low byte, the other bytes zero (one PSHUFB).
+template <int C>
+GL_COMPAT_AVX2_INLINE I8 byteToLane(I8 v) {
+  constexpr char Z = char(0x80);  // PSHUFB: an index with the top bit set gives 0
+  const __m256i sel = _mm256_setr_epi8(C, Z, Z, Z, 4 + C, Z, Z, Z, 8 + C, Z, Z, Z, 12 + C, Z, Z, Z, C, Z, Z, Z, 4 + C, Z,
+                                       Z, Z, 8 + C, Z, Z, Z, 12 + C, Z, Z, Z);
+  return {_mm256_shuffle_epi8(v.v, sel)};
+}
+
 // Lane i of a comparison mask as bit i.
 GL_COMPAT_AVX2_INLINE unsigned maskBits(I8 m) { return unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(m.v))); }
 

@@ -30,8 +30,8 @@ inline float fastLog2(float x) {
 // float(½·log2(m)) for a double m: the exact profile's λ before bias (lambdaBaseExact), the bits
 // of libm's log2 without calling it where that is provable. m = 2^e·x, x in [1, 2), is split at
 // the centre c of x's 1/256 bucket: log2 m = e + log2 c + log2(1 + r), r = x·(1/c) − 1, |r| <
-// 2^−9, the last term by its series to r⁵ (truncation below 10^−17). Its error against the true
-// value, and libm's own (≤ 1 ulp), together stay below eps; when no float rounding boundary (a
+// 2^−9, the last term by its series to r³. Its error against the true value, and libm's own
+// (≤ 1 ulp), together stay below eps; when no float rounding boundary (a
 // midpoint between two floats) lies within eps of ½·L, ½·log2(m) from libm rounds to the same
 // float as ½·L, which is returned. Near a boundary, for |½·L| < 2^−8 (fine float spacing) and for
 // m not a positive normal number, libm decides, so the result is always libm's (SamplerTest
@@ -59,14 +59,15 @@ inline float halfLog2ToFloat(double m) {
   double x;
   std::memcpy(&x, &xb, 8);
   const double r = x * kHalfLog2Table.invC[i] - 1.0;
-  // ln(1 + r) = r − r²/2 + r³/3 − r⁴/4 + r⁵/5 (Horner), then / ln 2.
-  const double ln1p = r * (1.0 + r * (-0.5 + r * (1.0 / 3.0 + r * (-0.25 + r * 0.2))));
+  // ln(1 + r) ≈ r − r²/2 + r³/3 (truncation ≤ r⁴/4 < 3.7·10^−12), in two independent halves.
+  const double r2 = r * r;
+  const double ln1p = (r + r2 * -0.5) + (r2 * r) * (1.0 / 3.0);
   const double L = double(e) + (kHalfLog2Table.log2C[i] + ln1p * 1.4426950408889634);
   const double y = 0.5 * L;
   const float f = float(y);
   const double ay = y < 0 ? -y : y;
   if (ay < 0x1p-8) return float(0.5 * std::log2(m));
-  const double eps = 1e-13 + ay * 1e-14;
+  const double eps = 1e-11 + ay * 1e-14;  // the series' 2.7·10^−12 in ½·L, libm's ulp, roundings
   uint32_t fb;
   std::memcpy(&fb, &f, 4);
   const uint32_t ub = fb + 1u, db = fb - 1u;  // |f| ≥ 2^−8: both neighbours are normal, same sign
