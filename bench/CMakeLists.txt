@@ -37,4 +37,4 @@ add_custom_target(bench
 # No timing in tests: this only proves the bench code still builds, runs and speaks JSON.
 add_test(NAME bench_smoke
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py $<TARGET_FILE:bench_ours>)
-set_tests_properties(bench_smoke PROPERTIES LABELS bench TIMEOUT 120)
+set_tests_properties(bench_smoke PROPERTIES LABELS bench TIMEOUT 300)

@@ -265,8 +265,12 @@ def measure_scaling(all_scenes, impls, binaries, args, failures):
     for kind, scene, size in jobs:
         for impl in chosen:
             done += 1
+            # Beyond 2×10^5 triangles a frame can take seconds: 3 frames after 1 warm-up keep
+            # the full run inside its ~10 minutes (the point is the curve's shape, not 1 %).
+            big = scene in ("grid1m",)
             result, err, wall = run_once(binaries[impl["binary"]], impl, scene, args, size=size,
-                                         frames=args.scaling_frames, warmup=2)
+                                         frames=3 if big else args.scaling_frames,
+                                         warmup=1 if big else 2)
             prefix = f"[{done:>3}/{total}] {kind:<10} {scene:<12} {size:>5}² {impl['name']:<15}"
             if err:
                 log(f"{prefix}: FAILED ({err})")
