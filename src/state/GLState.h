@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "state/LightingState.h"
@@ -118,6 +119,10 @@ struct GLState {
 
   // Texture objects, units and bindings (Tables 6.19–6.21): state/TextureState.h
   TextureState tex;
+
+  // glPushAttrib's server attribute stack (§6.1.14): state/AttribStack.h. shared_ptr so that
+  // this header needs only the declaration.
+  std::vector<std::shared_ptr<struct AttribSnapshot>> attribStack;
 };
 
 }  // namespace gl_compat
