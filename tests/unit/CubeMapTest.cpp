@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 
@@ -272,6 +273,32 @@ TEST_F(CubeMap, QRuleOfEachProfile) {
   const uint32_t flipped = drawDirection(0.3f, 0.2f, 1, -1.0f);
   if (gl_compatGetProfile() == GL_COMPAT_PROFILE_LLVMPIPE) EXPECT_EQ(flipped, faceRGBA(5));
   else EXPECT_EQ(flipped, faceRGBA(4));
+}
+
+// Non-finite directions (NaN, ±inf, q = 0) with every kind of filter: some colour, no error,
+// nothing written outside the buffer, in either profile.
+TEST_F(CubeMap, NonFiniteDirectionsAreDefined) {
+  for (int f = 0; f < 6; ++f)
+    for (int l = 0; l < 3; ++l) faceImage(f, l, 4 >> l, kFaceColor[f]);
+  glEnable(GL_TEXTURE_CUBE_MAP);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  const float nan = std::nanf(""), inf = HUGE_VALF;
+  const GLenum mins[] = {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR};
+  const GLenum wraps[] = {GL_REPEAT, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT};
+  for (GLenum w : wraps)
+    for (GLenum m : mins) {
+      glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GLint(m));
+      glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GLint(w));
+      glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GLint(w));
+      drawDirection(nan, 0, 0);
+      drawDirection(0, 0, 0);
+      drawDirection(inf, -inf, 1);
+      drawDirection(nan, nan, nan);
+      drawDirection(1, 2, 3, 0.0f);
+      drawDirection(1e38f, 1e-38f, -1e38f);
+    }
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+  EXPECT_TRUE(ctx.guardsIntact());
 }
 
 }  // namespace
