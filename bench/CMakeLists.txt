@@ -38,3 +38,6 @@ add_custom_target(bench
 add_test(NAME bench_smoke
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py $<TARGET_FILE:bench_ours>)
 set_tests_properties(bench_smoke PROPERTIES LABELS bench TIMEOUT 300)
+# The ground truth against closed forms (affine colour, bilinear texels): bench_truth --selftest.
+add_test(NAME bench_truth_selftest COMMAND bench_truth --selftest)
+set_tests_properties(bench_truth_selftest PROPERTIES LABELS bench TIMEOUT 120)

@@ -213,6 +213,14 @@ struct Rng {
   double uniform() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
 };
 
+// t_{0.975, dof} / 1.96: how much wider a 95 % interval from `dof` degrees of freedom is than
+// one from a known standard deviation.
+double studentWidening(int dof) {
+  static constexpr double kT975[] = {12.71, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228};
+  const double t = dof <= 10 ? kT975[std::max(dof, 1) - 1] : 1.96 + 2.4 / dof;
+  return t / 1.96;
+}
+
 }  // namespace
 
 void truthClip(const SceneDesc& d, const float pos[3], double clip[4]) {
@@ -281,7 +289,10 @@ TruthImage computeTruth(const SceneDesc& d, const TruthOptions& opt, const std::
             }
             se = std::max(se, std::sqrt(var / (m - 1) / m));
           }
-          if (se <= opt.targetSe) {
+          // Three rounds estimate the error poorly (2 degrees of freedom): stop only when the
+          // estimate, widened by Student's t over the normal quantile, meets the target, so
+          // an unluckily small estimate from few rounds does not end the pixel early.
+          if (se * studentWidening(m - 1) <= opt.targetSe) {
             ++k;
             break;
           }

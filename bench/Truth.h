@@ -3,7 +3,11 @@
 // texture as a continuous function (the scene's analytic pattern, else the bilinear reconstruction
 // of the base level), so a pixel is the box-filtered integral of the scene over its footprint.
 // Sampling is stratified (rounds of jittered 16x16 grids) and adaptive per pixel until the
-// standard error of the pixel's mean is below a target (0.25/255 by default) or a round cap.
+// standard error of the pixel's mean (estimated from the spread of the round means, widened by
+// Student's t for the few rounds it rests on) is below a target (0.25/255 by default) or a
+// round cap.
+// Bump kTruthVersion when the method changes: it is part of the cache key.
+inline constexpr int kTruthVersion = 2;
 #pragma once
 
 #include <cstdint>

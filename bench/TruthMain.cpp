@@ -4,6 +4,7 @@
 //
 //   bench_truth --scene NAME --size N [--cache DIR] [--threads N] [--max-rounds N] [--png FILE]
 //               [--image LABEL=FILE.ppm ...] [--against LABEL]
+//   bench_truth --selftest      (ctest bench_truth_selftest: the truth against closed forms)
 //
 // The truth is cached in DIR as truth_NAME_N_DIGEST.tif (float R, G, B, standard error, rounds;
 // DIGEST covers everything in the description that decides pixels, so an edited scene is
@@ -33,6 +34,7 @@ struct Options {
   std::string scene, cache = ".", png, against;
   int size = 512, threads = 0, maxRounds = 64;
   std::vector<std::pair<std::string, std::string>> images;
+  bool selftest = false;
 };
 
 [[noreturn]] void usage(const char* why) {
@@ -58,7 +60,8 @@ Options parseArgs(int argc, char** argv) {
       if (!end || *end || n < lo || n > hi) usage("bad integer");
       return static_cast<int>(n);
     };
-    if (a == "--scene") o.scene = value();
+    if (a == "--selftest") o.selftest = true;
+    else if (a == "--scene") o.scene = value();
     else if (a == "--size") o.size = integer(1, 8192);
     else if (a == "--cache") o.cache = value();
     else if (a == "--threads") o.threads = integer(0, 64);
@@ -72,7 +75,7 @@ Options parseArgs(int argc, char** argv) {
       o.images.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else usage("unknown option");
   }
-  if (o.scene.empty()) usage("--scene is required");
+  if (o.scene.empty() && !o.selftest) usage("--scene is required");
   return o;
 }
 
@@ -151,12 +154,97 @@ std::vector<uint8_t> readImage(const std::string& path, int size, std::string& w
   return px;
 }
 
+// The truth against closed forms where the box filter has one: over a pixel inside one
+// triangle an affine colour averages to its value at the centre (`quad`, w = 1), and inside one
+// texel cell a bilinear reconstruction, a product of affine factors in u and v, does too
+// (`magnified`). Pixels straddling the quad's diagonal or a texel-centre line are skipped.
+// Tolerance: the target standard error itself, 0.25/255, for every checked pixel (the errors
+// measured are below 0.1/255).
+int selftest() {
+  int failures = 0;
+  const TruthImage* cur = nullptr;
+  auto check = [&](const char* what, double got, double want, int x, int y) {
+    const int n = cur->size;
+    const double se = cur->se[static_cast<size_t>(n - 1 - y) * n + x];
+    if (std::fabs(got - want) > TruthOptions{}.targetSe && ++failures <= 5)
+      std::fprintf(stderr, "selftest %s: pixel (%d,%d) truth %.6f, closed form %.6f, standard error %.2g\n", what, x,
+                   y, got, want, se);
+  };
+  constexpr int n = 32;
+  long long checked = 0;
+  {
+    SceneDesc d;
+    describeScene("quad", n, d);
+    const TruthImage t = computeTruth(d, TruthOptions{});
+    cur = &t;
+    // Window positions of the four corners; triangles (0,1,2) and (0,2,3).
+    double P[4][2], C[4][3];
+    for (int k = 0; k < 4; ++k) {
+      P[k][0] = (d.verts[k].pos[0] + 1.0) * 0.5 * n, P[k][1] = (d.verts[k].pos[1] + 1.0) * 0.5 * n;
+      for (int c = 0; c < 3; ++c) C[k][c] = d.verts[k].color[c];
+    }
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        if (std::abs(x - y) <= 1) continue;  // the v0–v2 diagonal is x = y here
+        const int tri[3] = {0, x > y ? 1 : 2, x > y ? 2 : 3};
+        const double px = x + 0.5, py = y + 0.5;
+        auto edge = [&](int a, int b) {
+          return (P[b][0] - P[a][0]) * (py - P[a][1]) - (px - P[a][0]) * (P[b][1] - P[a][1]);
+        };
+        const double area = (P[tri[1]][0] - P[tri[0]][0]) * (P[tri[2]][1] - P[tri[0]][1]) -
+                            (P[tri[2]][0] - P[tri[0]][0]) * (P[tri[1]][1] - P[tri[0]][1]);
+        const double b0 = edge(tri[1], tri[2]) / area, b1 = edge(tri[2], tri[0]) / area, b2 = edge(tri[0], tri[1]) / area;
+        const size_t out = static_cast<size_t>(n - 1 - y) * n + x;
+        for (int c = 0; c < 3; ++c)
+          check("quad", t.rgb[out * 3 + c], b0 * C[tri[0]][c] + b1 * C[tri[1]][c] + b2 * C[tri[2]][c], x, y);
+        ++checked;
+      }
+  }
+  {
+    SceneDesc d;
+    describeScene("magnified", n, d);
+    const TruthImage t = computeTruth(d, TruthOptions{});
+    cur = &t;
+    const int tn = d.texture.size;
+    const double s0 = d.verts[0].tex[0], s1 = d.verts[1].tex[0], t0 = d.verts[0].tex[1], t1 = d.verts[2].tex[1];
+    auto texel = [&](int i, int j, int c) {
+      uint8_t p[4];
+      d.texture.texel(((i % tn) + tn) % tn, ((j % tn) + tn) % tn, p);
+      return p[c] / 255.0;
+    };
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        // u, v of the pixel's left/right and bottom/top edges: skip if a texel-centre line
+        // (integer u or v) crosses it.
+        auto uv = [&](double wx, double wy, double& u, double& v) {
+          u = (s0 + (s1 - s0) * wx / n) * tn - 0.5, v = (t0 + (t1 - t0) * wy / n) * tn - 0.5;
+        };
+        double ua, va, ub, vb, u, v;
+        uv(x, y, ua, va), uv(x + 1, y + 1, ub, vb), uv(x + 0.5, y + 0.5, u, v);
+        if (std::floor(ua) != std::floor(ub) || std::floor(va) != std::floor(vb)) continue;
+        const int i = static_cast<int>(std::floor(u)), j = static_cast<int>(std::floor(v));
+        const double a = u - i, b = v - j;
+        const size_t out = static_cast<size_t>(n - 1 - y) * n + x;
+        for (int c = 0; c < 3; ++c)
+          check("magnified", t.rgb[out * 3 + c],
+                (1 - a) * (1 - b) * texel(i, j, c) + a * (1 - b) * texel(i + 1, j, c) + (1 - a) * b * texel(i, j + 1, c) +
+                    a * b * texel(i + 1, j + 1, c),
+                x, y);
+        ++checked;
+      }
+  }
+  std::printf("bench_truth selftest: %lld pixels checked, %d wrong\n", checked, failures);
+  return failures == 0 && checked > 500 ? 0 : 1;
+}
+
 int run(const Options& o) {
+  if (o.selftest) return selftest();
   SceneDesc d;
   if (!describeScene(o.scene, o.size, d)) usage("unknown scene (it has no description)");
   char digest[17];
   std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(describeDigest(d)));
-  const std::string cachePath = o.cache + "/truth_" + o.scene + "_" + std::to_string(o.size) + "_" + digest + "_r" +
+  const std::string cachePath = o.cache + "/truth_" + o.scene + "_" + std::to_string(o.size) + "_" + digest + "_v" +
+                                std::to_string(kTruthVersion) + "_r" +
                                 std::to_string(o.maxRounds) + ".tif";
   TruthImage truth;
   bool cached = loadCache(cachePath, o.size, truth);
