@@ -10,6 +10,11 @@
 
 using namespace gl_compat;
 
+namespace gl_compat {  // state/api_arrays.cpp
+bool arrayQuery(Context& ctx, GLenum pname, double* v, int* n, int* kind);
+int clientStateEnabled(Context& ctx, GLenum cap);
+}  // namespace gl_compat
+
 namespace {
 
 // Normalized: [0,1]/[-1,1] values (§6.1.2). Color: an unclamped lighting colour, read as an
@@ -60,6 +65,7 @@ bool query(Context& c, GLenum pname, GetValue& out) {
     case GL_MAX_TEXTURE_STACK_DEPTH: out.set(I, {kMaxTextureDepth}); return true;
     case GL_MAX_ATTRIB_STACK_DEPTH: out.set(I, {kMaxAttribDepth}); return true;
     case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: out.set(I, {kMaxAttribDepth}); return true;
+    case GL_ATTRIB_STACK_DEPTH: out.set(I, {double(s.attribStack.size())}); return true;
     case GL_MAX_NAME_STACK_DEPTH: out.set(I, {kMaxNameDepth}); return true;
     case GL_MAX_LIST_NESTING: out.set(I, {kMaxListNesting}); return true;
     case GL_MAX_TEXTURE_UNITS: out.set(I, {kMaxTextureUnits}); return true;
@@ -183,6 +189,12 @@ bool query(Context& c, GLenum pname, GetValue& out) {
     out.set(B, {double(*flag)});
     return true;
   }
+  // Vertex arrays and buffer objects (tables 6.6-6.8, 6.40).
+  if (int n, kind; arrayQuery(c, pname, out.v, &n, &kind)) {
+    out.kind = kind ? B : I;
+    out.n = n;
+    return true;
+  }
   return false;
 }
 
@@ -249,6 +261,7 @@ GLAPI GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
     return (ctx->st.tex.units[ctx->st.activeTexture].enabled >> t) & 1u ? GL_TRUE : GL_FALSE;
   uint32_t dirty;
   if (GLboolean* flag = capabilityFlag(*ctx, cap, &dirty)) return *flag;
+  if (const int e = clientStateEnabled(*ctx, cap); e >= 0) return e ? GL_TRUE : GL_FALSE;
   if (missingCapabilityName(cap)) return GL_FALSE;
   ctx->recordError(GL_INVALID_ENUM);
   return GL_FALSE;
