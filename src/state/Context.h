@@ -7,6 +7,7 @@
 
 #include "raster/Framebuffer.h"
 #include "raster/Raster.h"
+#include "state/ArrayState.h"
 #include "state/GLState.h"
 #include "vertex/VertexStage.h"
 
@@ -60,6 +61,7 @@ class Context {
   }
 
   GLState st;
+  ArrayState arrays;  // client vertex arrays, buffer objects, client attribute stack
   Framebuffer fb;
   GLenum osmesaFormat;
   GLenum error = GL_NO_ERROR;
