@@ -81,10 +81,11 @@ GL_COMPAT_AVX2_INLINE void shadeBlock(const K& key, const Setup& s, Framebuffer&
   const unsigned lA = quadA(live), lB = quadB(live);
   const unsigned liveQuads = (lA ? 1u : 0u) + (lB ? 1u : 0u);
 
-  F8 w = splat(1.0f);
+  F8 w = splat(1.0f), oow = splat(1.0f);
   if constexpr (K::perspective()) {
     st.perspectiveQuads += liveQuads;
-    w = div(splat(1.0f), evalPlane<kLlvm>(s.oow, fx, fy));
+    oow = evalPlane<kLlvm>(s.oow, fx, fy);
+    w = div(splat(1.0f), oow);
   }
   // Texture coordinates (textureStage): unit 0, 2D, divided by q unless q = 1 everywhere.
   const SamplerView& view = s.texU->view[0];
@@ -106,6 +107,9 @@ GL_COMPAT_AVX2_INLINE void shadeBlock(const K& key, const Setup& s, Framebuffer&
       for (int c = 0; c < 4; ++c) rgba[c] = splat(1.0f);
     } else if constexpr (!K::smooth()) {
       for (int c = 0; c < 4; ++c) rgba[c] = splat(s.flat[c]);
+    } else if (K::perspective() && s.colourIsOow) {
+      const F8 v = mul(oow, w);  // = evalPlane(col[c])·w: the planes are the same bits
+      for (int c = 0; c < 4; ++c) rgba[c] = v;
     } else {
       for (int c = 0; c < 4; ++c) {
         const F8 v = evalPlane<kLlvm>(s.col[c], fx, fy);

@@ -270,6 +270,14 @@ bool isWhite(const RasterKey& key, const Setup& s) {
   return true;
 }
 
+// Setup::colourIsOow: perspective smooth colour planes that are the 1/w plane's bits.
+bool colourIsOow(const RasterKey& key, const Setup& s) {
+  if (!key.perspective || !key.smooth) return false;
+  for (int c = 0; c < 4; ++c)
+    if (std::memcmp(&s.col[c], &s.oow, sizeof(Plane)) != 0) return false;
+  return true;
+}
+
 // One thread: shade now. Several: keep the set-up (a copy) for the tile workers.
 void shadeOrKeep(const RasterState& rs, const Setup& s, const RasterKey& key) {
   CoreFn core = nullptr;
@@ -393,6 +401,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
     if (!key.smooth)
       for (int c = 0; c < 4; ++c) s.flat[c] = flatColor[c];
     s.white = isWhite(key, s);
+    s.colourIsOow = colourIsOow(key, s);
     for (unsigned m = key.texUnits; m; m &= m - 1) {
       const int u = __builtin_ctz(m);
       // Affine with q = 1 at every vertex: the q plane is exactly (1, 0, 0), so the divide the
@@ -426,6 +435,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
     for (int c = 0; c < 4; ++c) s.flat[c] = flatColor[c];
   }
   s.white = isWhite(key, s);
+  s.colourIsOow = colourIsOow(key, s);
   for (unsigned m = key.texUnits; m; m &= m - 1) {
     const int u = __builtin_ctz(m);
     if (v0.tex[u][3] == 1.0f && v1.tex[u][3] == 1.0f && v2.tex[u][3] == 1.0f) s.texQ1 |= uint8_t(1u << u);

@@ -31,6 +31,9 @@ struct Setup {
   // are (1, 0, 0) in an affine triangle (both profiles evaluate those to exactly 1). The fused
   // cores then skip the colour and, for 8-bit texels, the float environment (FusedBlock.h).
   bool white = false;
+  // Perspective, smooth: every colour plane is bit for bit the 1/w plane (white vertices: col·oow
+  // = oow), so each channel is oow(x, y)·w, one product for all four (FusedBlock.h).
+  bool colourIsOow = false;
   int yFlip = 0;             // llvmpipe numerics: planes take y-down rows yFlip - py
 };
 static_assert(std::is_trivially_copyable_v<Setup>);
