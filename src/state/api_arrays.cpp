@@ -319,6 +319,7 @@ GLAPI void GLAPIENTRY glArrayElement(GLint i) {
   ResolvedArrays r;
   if (!resolveArrays(ctx->arrays.va, &r)) return ctx->recordError(GL_INVALID_OPERATION);
   if (i < 0) return;  // before the array: nothing to read
+  r.immediateConversion = true;
   arrayElement(*ctx, r, size_t(i));
 }
 

@@ -1,9 +1,11 @@
 // src/vertex/ArrayFetch.cpp — the element fetch behind glArrayElement and the glDraw* commands
 // (GL 1.5 §2.8). Conversions: floating types as they are; unnormalized integers as their value
 // (vertices, texture coordinates, fog coordinates); normalized colours and normals by table 2.9
-// for unsigned types (c / (2^b - 1)), and signed ones as the reference converts array data,
-// max(c / (2^(b-1) - 1), -1) (probed: a GL_BYTE colour array of 50 and 1 draws 100 and 2,
-// where glColor3b(50, 1) draws 101 and 3).
+// for unsigned types (c / (2^b - 1)), and signed ones as the reference converts array data in
+// its draws, max(c / (2^(b-1) - 1), -1) (probed: a GL_BYTE colour array of 50 and 1 draws 100
+// and 2, where glColor3b(50, 1) draws 101 and 3) — but glArrayElement, which the reference
+// runs through its immediate-mode commands, by table 2.9's (2c + 1) / (2^b - 1) (probed:
+// CURRENT_COLOR after glArrayElement of a byte 50 reads 101/255).
 #include "vertex/ArrayFetch.h"
 
 #include <algorithm>
@@ -22,13 +24,14 @@ T load(const uint8_t* p) {
   return v;
 }
 
-float convert(const uint8_t* p, GLenum type, bool normalized) {
+float convert(const uint8_t* p, GLenum type, bool normalized, bool imm) {
   switch (type) {
     case GL_FLOAT: return load<float>(p);
     case GL_DOUBLE: return float(load<double>(p));
     case GL_UNSIGNED_BYTE: return normalized ? float(*p) / 255.0f : float(*p);
     case GL_BYTE: {
       const float c = float(int8_t(*p));
+      if (normalized && imm) return (2.0f * c + 1.0f) / 255.0f;
       return normalized ? std::max(c / 127.0f, -1.0f) : c;
     }
     case GL_UNSIGNED_SHORT: {
@@ -37,6 +40,7 @@ float convert(const uint8_t* p, GLenum type, bool normalized) {
     }
     case GL_SHORT: {
       const float c = float(load<int16_t>(p));
+      if (normalized && imm) return (2.0f * c + 1.0f) / 65535.0f;
       return normalized ? std::max(c / 32767.0f, -1.0f) : c;
     }
     case GL_UNSIGNED_INT: {
@@ -45,6 +49,7 @@ float convert(const uint8_t* p, GLenum type, bool normalized) {
     }
     case GL_INT: {
       const int32_t c = load<int32_t>(p);
+      if (normalized && imm) return float((2.0 * double(c) + 1.0) / 4294967295.0);
       return normalized ? float(std::max(double(c) / 2147483647.0, -1.0)) : float(c);
     }
     default: return 0.0f;
@@ -81,18 +86,19 @@ bool resolveArrays(const VertexArrayState& va, ResolvedArrays* out) {
   return true;
 }
 
-void readElement(const ResolvedArray& a, size_t i, float* v) {
+void readElement(const ResolvedArray& a, size_t i, float* v, bool imm) {
   if (i >= a.count) {
     for (int c = 0; c < a.size; ++c) v[c] = 0.0f;
     return;
   }
   const uint8_t* p = a.base + i * a.stride;
   const int bytes = typeBytes(a.type);
-  for (int c = 0; c < a.size; ++c) v[c] = convert(p + c * bytes, a.type, a.normalized);
+  for (int c = 0; c < a.size; ++c) v[c] = convert(p + c * bytes, a.type, a.normalized, imm);
 }
 
 void arrayElement(Context& ctx, const ResolvedArrays& r, size_t i) {
   const uint32_t en = r.enabled;
+  const bool imm = r.immediateConversion;
   CurrentValues& cur = ctx.st.current;
   float v[4];
   // §2.8: the attributes first, in any order, then the vertex.
@@ -108,12 +114,12 @@ void arrayElement(Context& ctx, const ResolvedArrays& r, size_t i) {
     cur.texCoord[u] = Vec4(v[0], v[1], v[2], v[3]);
   }
   if (en & (1u << kArrNormal)) {
-    readElement(r.a[kArrNormal], i, v);
+    readElement(r.a[kArrNormal], i, v, imm);
     cur.normal[0] = v[0], cur.normal[1] = v[1], cur.normal[2] = v[2];
   }
   if (en & (1u << kArrColor)) {
     v[3] = 1.0f;
-    readElement(r.a[kArrColor], i, v);
+    readElement(r.a[kArrColor], i, v, imm);
     cur.color = Vec4(v[0], v[1], v[2], v[3]);
     if (ctx.st.light.colorMaterial) ctx.st.light.trackColor(cur.color);
   }

@@ -24,6 +24,10 @@ struct ResolvedArray {
 
 struct ResolvedArrays {
   uint32_t enabled = 0;  // bit ArrayIndex
+  // glArrayElement converts signed normalized data as the immediate-mode commands do,
+  // (2c + 1) / (2^b - 1); the glDraw* commands as the reference's vertex fetch does (probed,
+  // ArrayFetch.cpp).
+  bool immediateConversion = false;
   ResolvedArray a[kArrCount];
 };
 
@@ -34,7 +38,7 @@ bool resolveArrays(const VertexArrayState& va, ResolvedArrays* out);
 // Reads element i of an array into v[0..size-1] as float. An element outside a buffer's data
 // store reads as zeros, as the reference's fetch does (probed: out-of-range indices give
 // x = y = 0 with the missing components defaulted).
-void readElement(const ResolvedArray& a, size_t i, float* v);
+void readElement(const ResolvedArray& a, size_t i, float* v, bool immediateConversion = false);
 
 // glArrayElement(i) (§2.8): the current values from each enabled array, then, when the vertex
 // array is enabled, a vertex.

@@ -10,7 +10,9 @@
 #include <GL/glext.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <vector>
@@ -29,6 +31,22 @@ GLint getInt(GLenum p) {
   return v;
 }
 
+// The largest channel difference between two read-backs.
+int maxDiff(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+  int m = a.size() == b.size() ? 0 : 256;
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i)
+    for (int c = 0; c < 4; ++c) m = std::max(m, std::abs(int(gltest::channel(a[i], c)) - int(gltest::channel(b[i], c))));
+  return m;
+}
+// Arrays against immediate mode: identical here. The reference converts array data in its
+// vertex fetch and immediate-mode values on the CPU, so its two images differ by up to one
+// step (probed), which its build of this file allows.
+#ifdef GL_COMPAT_REFERENCE_BUILD
+#define EXPECT_SAME_IMAGE(a, b) EXPECT_LE(maxDiff(a, b), 1)
+#else
+#define EXPECT_SAME_IMAGE(a, b) EXPECT_EQ(maxDiff(a, b), 0)
+#endif
+
 void resetArrays() {
   for (GLenum c : {GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY})
     glDisableClientState(c);
@@ -41,8 +59,6 @@ TEST(VertexArray, PointerErrorsChangeNothing) {
   glVertexPointer(3, GL_SHORT, 12, v);
   EXPECT_GL_ERROR(GL_NO_ERROR);
   glVertexPointer(1, GL_FLOAT, 0, nullptr);
-  EXPECT_GL_ERROR(GL_INVALID_VALUE);
-  glVertexPointer(2, GL_FLOAT, -4, nullptr);
   EXPECT_GL_ERROR(GL_INVALID_VALUE);
   glVertexPointer(2, GL_UNSIGNED_BYTE, 0, nullptr);
   EXPECT_GL_ERROR(GL_INVALID_ENUM);
@@ -76,6 +92,14 @@ TEST(VertexArray, PointerErrorsChangeNothing) {
   EXPECT_EQ(getInt(GL_TEXTURE_COORD_ARRAY_SIZE), 4);
   EXPECT_EQ(getInt(GL_MAX_CLIENT_ATTRIB_STACK_DEPTH), 16);
   EXPECT_GL_ERROR(GL_NO_ERROR);
+  // A negative stride is INVALID_VALUE and changes nothing (§2.5). The reference records the
+  // error but stores the pointer anyway (probed: VERTEX_ARRAY_STRIDE then reads -4).
+  glVertexPointer(2, GL_FLOAT, -4, nullptr);
+  EXPECT_GL_ERROR(GL_INVALID_VALUE);
+#ifndef GL_COMPAT_REFERENCE_BUILD
+  EXPECT_EQ(getInt(GL_VERTEX_ARRAY_STRIDE), 12);
+  EXPECT_EQ(getInt(GL_VERTEX_ARRAY_SIZE), 3);
+#endif
 }
 
 TEST(VertexArray, DrawErrorsDrawNothing) {
@@ -148,7 +172,7 @@ TEST(VertexArray, DrawArraysMatchesImmediateLit) {
   }
   glEnd();
   const auto b = ctx.read();
-  EXPECT_EQ(a, b);
+  EXPECT_SAME_IMAGE(a, b);
   size_t drawn = 0;
   for (uint32_t p : a) drawn += p != 0;
   EXPECT_GT(drawn, 500u);
@@ -226,7 +250,7 @@ TEST(VertexArray, InterleavedFormatsMatchImmediate) {
     }
     glEnd();
     const auto b = ctx.read();
-    EXPECT_EQ(a, b);
+    EXPECT_SAME_IMAGE(a, b);
     EXPECT_NE(a[16 * 32 + 16], 0u);
   }
   // Errors change nothing.
@@ -288,9 +312,13 @@ TEST(VertexArray, CurrentValuesAndConversions) {
   float cur[4];
   glGetFloatv(GL_CURRENT_COLOR, cur);  // probed: glDrawArrays leaves the current colour
   EXPECT_EQ(cur[1], 0.25f);
-  glArrayElement(1);  // outside glBegin/glEnd: sets the current values, draws nothing
+  // glArrayElement is the immediate-mode commands (§2.8): outside glBegin/glEnd it sets the
+  // current values, converted as glColor4bv converts, (2c + 1) / 255 (probed), unlike the
+  // draw commands above.
+  glArrayElement(1);
   glGetFloatv(GL_CURRENT_COLOR, cur);
-  EXPECT_FLOAT_EQ(cur[1], 50.0f / 127.0f);
+  EXPECT_FLOAT_EQ(cur[1], 101.0f / 255.0f);
+  EXPECT_FLOAT_EQ(cur[0], -199.0f / 255.0f);
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
 
@@ -369,27 +397,37 @@ TEST(VertexArray, HundredThousandTrianglesTiming) {
   }
   for (auto& x : c) x = GLubyte(rng.next());
   using Clock = std::chrono::steady_clock;
-  glVertexPointer(2, GL_FLOAT, 0, v.data());
-  glColorPointer(4, GL_UNSIGNED_BYTE, 0, c.data());
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
+  auto drawArrays = [&] {
+    glVertexPointer(2, GL_FLOAT, 0, v.data());
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, c.data());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glDrawArrays(GL_TRIANGLES, 0, 3 * n);
+    glFinish();
+    resetArrays();
+  };
+  auto drawImmediate = [&] {
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 3 * n; ++i) {
+      glColor4ubv(&c[4 * size_t(i)]);
+      glVertex2fv(&v[2 * size_t(i)]);
+    }
+    glEnd();
+    glFinish();
+  };
+  // One untimed draw first: the pipeline's first large draw pays its page faults (perf: the
+  // array fetch itself does not show in the profile; the vertex assembly and binning do).
+  drawImmediate();
+  glClear(GL_COLOR_BUFFER_BIT);
   auto t0 = Clock::now();
-  glDrawArrays(GL_TRIANGLES, 0, 3 * n);
-  glFinish();
+  drawArrays();
   auto t1 = Clock::now();
   const auto a = ctx.read();
-  resetArrays();
   glClear(GL_COLOR_BUFFER_BIT);
   auto t2 = Clock::now();
-  glBegin(GL_TRIANGLES);
-  for (int i = 0; i < 3 * n; ++i) {
-    glColor4ubv(&c[4 * size_t(i)]);
-    glVertex2fv(&v[2 * size_t(i)]);
-  }
-  glEnd();
-  glFinish();
+  drawImmediate();
   auto t3 = Clock::now();
-  EXPECT_EQ(a, ctx.read());
+  EXPECT_SAME_IMAGE(a, ctx.read());
   std::printf("100k triangles: glDrawArrays %.1f ms, immediate %.1f ms\n",
               std::chrono::duration<double, std::milli>(t1 - t0).count(),
               std::chrono::duration<double, std::milli>(t3 - t2).count());
