@@ -185,9 +185,11 @@ void Context::flushBatch() {
     // Mesa merges a quads draw only onto one whose vertex count is a multiple of four.
     // (A batch with glMaterial inside is drawn on its own: its per-vertex materials.)
     if (pending.pos.size() % 4 != 0 ||
-        (!pending.pos.empty() && (pending.texUnits != batch.texUnits || pending.hasNormals != batch.hasNormals)))
+        (!pending.pos.empty() && (pending.texUnits != batch.texUnits || pending.hasNormals != batch.hasNormals ||
+                                  pending.indexed != batch.indexed)))
       drawPending();
     pending.mode = GL_QUADS;
+    pending.indexed = batch.indexed;
     pending.texUnits = batch.texUnits;
     pending.hasNormals = batch.hasNormals;
     pending.normal.insert(pending.normal.end(), batch.normal.begin(), batch.normal.end());

@@ -106,6 +106,7 @@ class ArrayDraw {
     ctx.flushVertices();
     ctx.inBeginEnd = true;
     ctx.beginBatch(mode);
+    ctx.batch.indexed = indexed;
     ctx.batch.pos.reserve(count);
     for (size_t j = 0; j < count; ++j) arrayElement(ctx, r, indexAt(j));
     ctx.inBeginEnd = false;
@@ -121,6 +122,9 @@ class ArrayDraw {
   Context& ctx;
   ResolvedArrays r;
   GLenum mode = GL_POINTS;
+
+ public:
+  bool indexed = false;  // glDrawElements & co (VertexBatch::indexed)
 };
 
 int indexBytes(GLenum type) {
@@ -153,6 +157,7 @@ void drawElements(Context& ctx, GLenum mode, GLsizei count, GLenum type, const v
     n = 0;
   }
   if (!d.begin(mode)) return;
+  d.indexed = true;
   switch (type) {
     case GL_UNSIGNED_BYTE: d.run(n, [&](size_t j) { return size_t(base[j]); }); break;
     case GL_UNSIGNED_SHORT:

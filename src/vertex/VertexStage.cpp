@@ -304,9 +304,10 @@ void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& 
       as.load(batch);
       // llvmpipe (Mesa 22.3.6) splits along v0–v2 when it draws the quads itself; when any
       // vertex of the draw needs clipping, the draw module's pipeline splits every quad of
-      // that draw along v1–v3 (measured; SPEC_NOTES 0). The last vertex provokes either way.
+      // that draw along v1–v3 (measured; SPEC_NOTES 0), as it splits indexed quads always
+      // (VertexBatch::indexed). The last vertex provokes either way.
       for (size_t i = 0; i + 3 < n; i += 4) {
-        if (as.anyClipped) {
+        if (as.anyClipped || batch.indexed) {
           as.triangle(i, i + 1, i + 3, i + 3);
           as.triangle(i + 1, i + 2, i + 3, i + 3);
         } else {

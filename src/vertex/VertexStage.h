@@ -35,7 +35,12 @@ struct VertexBatch {
   // glMaterial came inside this glBegin/glEnd: the validated state serves every vertex.
   std::vector<MaterialState> materials;
   std::vector<uint16_t> materialOf;
+  // Drawn by glDrawElements & co: the reference turns indexed GL_QUADS into the triangles
+  // (v0, v1, v3), (v1, v2, v3) before its draw module (probed: the v1–v3 split even unclipped,
+  // while DrawArrays and immediate mode split along v0–v2; other modes are unaffected).
+  bool indexed = false;
   void clear() {
+    indexed = false;
     pos.clear();
     color.clear();
     tex.clear();

@@ -433,4 +433,43 @@ TEST(VertexArray, HundredThousandTrianglesTiming) {
               std::chrono::duration<double, std::milli>(t3 - t2).count());
 }
 
+// Indexed GL_QUADS split along v1–v3, as the reference splits them (probed: triangles (v0, v1, v3)
+// and (v1, v2, v3) even when nothing is clipped), while glDrawArrays and immediate mode split
+// along v0–v2: a quad whose colours differ across the two diagonals tells them apart.
+TEST(VertexArray, IndexedQuadsSplitAlongV1V3) {
+  Context ctx(32, 32);
+  ASSERT_TRUE(ctx.ok());
+  gltest::windowOrtho(32, 32);
+  const float v[] = {0, 0, 32, 0, 32, 32, 0, 32};
+  const GLubyte c[] = {255, 0, 0, 255, 0, 255, 0, 255, 255, 0, 0, 255, 0, 0, 255, 255};
+  const GLushort idx[] = {0, 1, 2, 3};
+  auto immediate = [&](const int* order, int n, GLenum mode) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(mode);
+    for (int k = 0; k < n; ++k) {
+      glColor4ubv(&c[4 * order[k]]);
+      glVertex2fv(&v[2 * order[k]]);
+    }
+    glEnd();
+    glFinish();
+    return ctx.read();
+  };
+  const int quad[] = {0, 1, 2, 3}, v1v3[] = {0, 1, 3, 1, 2, 3};
+  const auto q02 = immediate(quad, 4, GL_QUADS);
+  const auto q13 = immediate(v1v3, 6, GL_TRIANGLES);
+  ASSERT_NE(q02, q13);
+  glVertexPointer(2, GL_FLOAT, 0, v);
+  glColorPointer(4, GL_UNSIGNED_BYTE, 0, c);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDrawElements(GL_QUADS, 4, GL_UNSIGNED_SHORT, idx);
+  EXPECT_SAME_IMAGE(ctx.read(), q13);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDrawArrays(GL_QUADS, 0, 4);
+  EXPECT_SAME_IMAGE(ctx.read(), q02);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+}
+
 }  // namespace
