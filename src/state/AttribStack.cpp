@@ -52,63 +52,109 @@ TextureObject* objectNamed(TextureState& t, int target, GLuint name) {
 
 }  // namespace
 
-void saveAttribs(Context& c, GLbitfield mask, AttribSnapshot& out) {
+namespace {
+
+// One direction of a copy between the state and a snapshot: save copies state → snapshot,
+// restore snapshot → state. saveAttribs and restoreAttribs share every group's field list
+// (groupFields), so the two can never disagree on what a group holds.
+struct Mover {
+  bool save;
+  template <class T>
+  void operator()(T& state, T& snap) const {
+    if (save) snap = state;
+    else state = snap;
+  }
+  template <class T, size_t N>
+  void operator()(T (&state)[N], T (&snap)[N]) const {
+    for (size_t i = 0; i < N; ++i) (*this)(state[i], snap[i]);
+  }
+};
+
+// The groups of `mask` that live in plain fields (the texture group, which resolves names, is
+// handled by saveAttribs / restoreAttribs themselves).
+void groupFields(Context& c, GLbitfield mask, AttribSnapshot& snap, Mover mv) {
   GLState& s = c.st;
-  out.mask = mask;
-  if (mask & GL_CURRENT_BIT) out.current = s.current;
+  if (mask & GL_CURRENT_BIT) mv(s.current, snap.current);
   if (mask & GL_ENABLE_BIT) {
     uint32_t dirty;
-    for (size_t i = 0; i < std::size(kEnableCaps); ++i) out.enables[i] = *capabilityFlag(c, kEnableCaps[i], &dirty);
+    for (size_t i = 0; i < std::size(kEnableCaps); ++i) mv(*capabilityFlag(c, kEnableCaps[i], &dirty), snap.enables[i]);
     for (int u = 0; u < kMaxTextureUnits; ++u) {
-      out.texEnabled[size_t(u)] = s.tex.units[size_t(u)].enabled;
-      out.texGenEnabled[size_t(u)] = s.tex.units[size_t(u)].texGen.enabled;
+      mv(s.tex.units[size_t(u)].enabled, snap.texEnabled[size_t(u)]);
+      mv(s.tex.units[size_t(u)].texGen.enabled, snap.texGenEnabled[size_t(u)]);
     }
   }
-  if (mask & (GL_ENABLE_BIT | GL_TRANSFORM_BIT)) out.clipPlaneEnabled = s.clipPlaneEnabled;
+  if (mask & (GL_ENABLE_BIT | GL_TRANSFORM_BIT)) mv(s.clipPlaneEnabled, snap.clipPlaneEnabled);
   if (mask & GL_TRANSFORM_BIT) {
-    out.matrixMode = s.matrixMode;
-    std::copy(s.clipPlane, s.clipPlane + kMaxClipPlanes, out.clipPlane);
-    out.normalize = s.normalize, out.rescaleNormal = s.rescaleNormal;
+    mv(s.matrixMode, snap.matrixMode);
+    mv(s.clipPlane, snap.clipPlane);
+    mv(s.normalize, snap.normalize);
+    mv(s.rescaleNormal, snap.rescaleNormal);
   }
   if (mask & GL_VIEWPORT_BIT) {
-    std::copy(s.viewport, s.viewport + 4, out.viewport);
-    std::copy(s.depthRange, s.depthRange + 2, out.depthRange);
+    mv(s.viewport, snap.viewport);
+    mv(s.depthRange, snap.depthRange);
   }
   if (mask & GL_POLYGON_BIT) {
-    out.cullFaceEnabled = s.cullFaceEnabled, out.polygonSmooth = s.polygonSmooth;
-    out.cullFace = s.cullFace, out.frontFace = s.frontFace;
-    out.polygonMode[0] = s.polygonMode[0], out.polygonMode[1] = s.polygonMode[1];
+    mv(s.cullFaceEnabled, snap.cullFaceEnabled);
+    mv(s.polygonSmooth, snap.polygonSmooth);
+    mv(s.cullFace, snap.cullFace);
+    mv(s.frontFace, snap.frontFace);
+    mv(s.polygonMode, snap.polygonMode);
   }
   if (mask & GL_SCISSOR_BIT) {
-    out.scissorTest = s.scissorTest;
-    std::copy(s.scissor, s.scissor + 4, out.scissor);
+    mv(s.scissorTest, snap.scissorTest);
+    mv(s.scissor, snap.scissor);
   }
   if (mask & GL_DEPTH_BUFFER_BIT) {
-    out.depthTest = s.depthTest, out.depthMask = s.depthMask, out.depthFunc = s.depthFunc;
-    out.clearDepth = s.clearDepth;
+    mv(s.depthTest, snap.depthTest);
+    mv(s.depthMask, snap.depthMask);
+    mv(s.depthFunc, snap.depthFunc);
+    mv(s.clearDepth, snap.clearDepth);
   }
   if (mask & GL_COLOR_BUFFER_BIT) {
-    std::copy(s.colorMask, s.colorMask + 4, out.colorMask);
-    std::copy(s.clearColor, s.clearColor + 4, out.clearColor);
-    out.drawBuffer = s.drawBuffer, out.dither = s.dither;
+    mv(s.colorMask, snap.colorMask);
+    mv(s.clearColor, snap.clearColor);
+    mv(s.drawBuffer, snap.drawBuffer);
+    mv(s.dither, snap.dither);
   }
-  if (mask & GL_STENCIL_BUFFER_BIT) out.clearStencil = s.clearStencil;
-  if (mask & GL_LINE_BIT) out.lineSmooth = s.lineSmooth;
-  if (mask & GL_POINT_BIT) out.pointSmooth = s.pointSmooth;
+  if (mask & GL_STENCIL_BUFFER_BIT) mv(s.clearStencil, snap.clearStencil);
+  if (mask & GL_LINE_BIT) mv(s.lineSmooth, snap.lineSmooth);
+  if (mask & GL_POINT_BIT) mv(s.pointSmooth, snap.pointSmooth);
   if (mask & GL_HINT_BIT)
-    for (int i = 0; i < 7; ++i) out.hints[i] = *hintSlot(s, i);
-  if (mask & GL_LIGHTING_BIT) out.light = s.light, out.shadeModel = s.shadeModel;
-  if (mask & GL_PIXEL_MODE_BIT) out.readBuffer = s.readBuffer, out.transfer = s.tex.transfer;
+    for (int i = 0; i < 7; ++i) mv(*hintSlot(s, i), snap.hints[i]);
+  if (mask & GL_LIGHTING_BIT) {
+    mv(s.light, snap.light);
+    mv(s.shadeModel, snap.shadeModel);
+  }
+  if (mask & GL_PIXEL_MODE_BIT) {
+    mv(s.readBuffer, snap.readBuffer);
+    mv(s.tex.transfer, snap.transfer);
+  }
   if (mask & GL_MULTISAMPLE_BIT) {
-    for (int i = 0; i < 5; ++i) out.multisample[i] = *multisampleSlot(s, i);
-    out.sampleCoverageValue = s.sampleCoverageValue;
+    for (int i = 0; i < 5; ++i) mv(*multisampleSlot(s, i), snap.multisample[i]);
+    mv(s.sampleCoverageValue, snap.sampleCoverageValue);
   }
   if (mask & GL_TEXTURE_BIT) {
-    out.activeTexture = s.activeTexture;
+    mv(s.activeTexture, snap.activeTexture);
     for (int u = 0; u < kMaxTextureUnits; ++u) {
-      const TextureUnitState& unit = s.tex.units[size_t(u)];
+      TextureUnitState& unit = s.tex.units[size_t(u)];
+      TextureUnitSnapshot& o = snap.units[size_t(u)];
+      mv(unit.enabled, o.enabled);
+      mv(unit.env, o.env);
+      mv(unit.texGen, o.texGen);
+    }
+  }
+}
+
+}  // namespace
+
+void saveAttribs(Context& c, GLbitfield mask, AttribSnapshot& out) {
+  out.mask = mask;
+  groupFields(c, mask, out, Mover{true});
+  if (mask & GL_TEXTURE_BIT) {
+    for (int u = 0; u < kMaxTextureUnits; ++u) {
+      const TextureUnitState& unit = c.st.tex.units[size_t(u)];
       TextureUnitSnapshot& o = out.units[size_t(u)];
-      o.enabled = unit.enabled, o.env = unit.env, o.texGen = unit.texGen;
       for (int t = 0; t < kTexTargetCount; ++t) {
         o.bound[t] = unit.bound[t]->name;
         o.sampler[t] = unit.bound[t]->sampler;
@@ -119,62 +165,13 @@ void saveAttribs(Context& c, GLbitfield mask, AttribSnapshot& out) {
 }
 
 void restoreAttribs(Context& c, const AttribSnapshot& in) {
+  AttribSnapshot snap = in;  // groupFields moves through a mutable snapshot
+  groupFields(c, in.mask, snap, Mover{false});
   GLState& s = c.st;
-  const GLbitfield mask = in.mask;
-  if (mask & GL_CURRENT_BIT) s.current = in.current;
-  if (mask & GL_ENABLE_BIT) {
-    uint32_t dirty;
-    for (size_t i = 0; i < std::size(kEnableCaps); ++i) *capabilityFlag(c, kEnableCaps[i], &dirty) = in.enables[i];
-    for (int u = 0; u < kMaxTextureUnits; ++u) {
-      s.tex.units[size_t(u)].enabled = in.texEnabled[size_t(u)];
-      s.tex.units[size_t(u)].texGen.enabled = in.texGenEnabled[size_t(u)];
-    }
-  }
-  if (mask & (GL_ENABLE_BIT | GL_TRANSFORM_BIT)) s.clipPlaneEnabled = in.clipPlaneEnabled;
-  if (mask & GL_TRANSFORM_BIT) {
-    s.matrixMode = in.matrixMode;
-    std::copy(in.clipPlane, in.clipPlane + kMaxClipPlanes, s.clipPlane);
-    s.normalize = in.normalize, s.rescaleNormal = in.rescaleNormal;
-  }
-  if (mask & GL_VIEWPORT_BIT) {
-    std::copy(in.viewport, in.viewport + 4, s.viewport);
-    std::copy(in.depthRange, in.depthRange + 2, s.depthRange);
-  }
-  if (mask & GL_POLYGON_BIT) {
-    s.cullFaceEnabled = in.cullFaceEnabled, s.polygonSmooth = in.polygonSmooth;
-    s.cullFace = in.cullFace, s.frontFace = in.frontFace;
-    s.polygonMode[0] = in.polygonMode[0], s.polygonMode[1] = in.polygonMode[1];
-  }
-  if (mask & GL_SCISSOR_BIT) {
-    s.scissorTest = in.scissorTest;
-    std::copy(in.scissor, in.scissor + 4, s.scissor);
-  }
-  if (mask & GL_DEPTH_BUFFER_BIT) {
-    s.depthTest = in.depthTest, s.depthMask = in.depthMask, s.depthFunc = in.depthFunc;
-    s.clearDepth = in.clearDepth;
-  }
-  if (mask & GL_COLOR_BUFFER_BIT) {
-    std::copy(in.colorMask, in.colorMask + 4, s.colorMask);
-    std::copy(in.clearColor, in.clearColor + 4, s.clearColor);
-    s.drawBuffer = in.drawBuffer, s.dither = in.dither;
-  }
-  if (mask & GL_STENCIL_BUFFER_BIT) s.clearStencil = in.clearStencil;
-  if (mask & GL_LINE_BIT) s.lineSmooth = in.lineSmooth;
-  if (mask & GL_POINT_BIT) s.pointSmooth = in.pointSmooth;
-  if (mask & GL_HINT_BIT)
-    for (int i = 0; i < 7; ++i) *hintSlot(s, i) = in.hints[i];
-  if (mask & GL_LIGHTING_BIT) s.light = in.light, s.shadeModel = in.shadeModel;
-  if (mask & GL_PIXEL_MODE_BIT) s.readBuffer = in.readBuffer, s.tex.transfer = in.transfer;
-  if (mask & GL_MULTISAMPLE_BIT) {
-    for (int i = 0; i < 5; ++i) *multisampleSlot(s, i) = in.multisample[i];
-    s.sampleCoverageValue = in.sampleCoverageValue;
-  }
-  if (mask & GL_TEXTURE_BIT) {
-    s.activeTexture = in.activeTexture;
+  if (in.mask & GL_TEXTURE_BIT) {
     for (int u = 0; u < kMaxTextureUnits; ++u) {
       TextureUnitState& unit = s.tex.units[size_t(u)];
       const TextureUnitSnapshot& o = in.units[size_t(u)];
-      unit.enabled = o.enabled, unit.env = o.env, unit.texGen = o.texGen;
       for (int t = 0; t < kTexTargetCount; ++t) {
         TextureObject* obj = objectNamed(s.tex, t, o.bound[t]);
         if (obj->target != t) {  // the name was reused for another target meanwhile
