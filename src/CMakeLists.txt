@@ -37,6 +37,15 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_definitions(gl_compat_obj PRIVATE HWY_DISABLE_PCLMUL_AES=1)
 endif()
 
+# The fused cores are flattened AVX2 template instances: instrumented by ASan+UBSan, GCC 12
+# spends over 20 minutes and 2 GB on each of their two files (measured; 28 s uninstrumented), so
+# the sanitizer build compiles those two without instrumentation. They are checked bit for bit
+# against the instrumented quad pipeline by FusedPathTest.
+if(GL_COMPAT_SANITIZE)
+  set_source_files_properties(raster/FusedCoresExact.cpp raster/FusedCoresLlvmpipe.cpp
+                              PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
+endif()
+
 add_library(gl_compat SHARED $<TARGET_OBJECTS:gl_compat_obj>)
 add_library(gl_compat_static STATIC $<TARGET_OBJECTS:gl_compat_obj>)
 set_target_properties(gl_compat_static PROPERTIES OUTPUT_NAME gl_compat)
