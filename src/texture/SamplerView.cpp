@@ -166,6 +166,9 @@ bool buildSamplerView(const TextureObject& tex, float unitLodBias, bool llvmpipe
     case kTexCube: v.dims = 2, v.cube = true; break;
     default: return false;
   }
+  // A cube map holds six faces of levels (TextureObject::setTarget); an object without them is
+  // incomplete, never read past its storage.
+  if (v.cube && tex.levels.size() < size_t(kCubeFaces) * kMaxTextureLevels) return false;
   const SamplerParams& sp = tex.sampler;
   const int maxLevels = v.dims == 3 ? kMax3DTextureLevels : kMaxTextureLevels;
   const int levelsStored = std::min<int>(maxLevels, int(tex.levels.size()));
