@@ -1,6 +1,8 @@
 # The library: one object library, linked into a shared and a static library (compiled once).
 file(GLOB_RECURSE GL_COMPAT_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+# GLUT is its own library on top of this one (src/glut/CMakeLists.txt).
+list(FILTER GL_COMPAT_SOURCES EXCLUDE REGEX "/src/glut/")
 
 # Generated: stubs for every declared entry point not implemented yet, the proc-address table
 # and the coverage table. tools/gen_dispatch.py scans the sources for GLAPIENTRY definitions.
@@ -59,3 +61,8 @@ endforeach()
 find_package(Threads REQUIRED)
 add_library(gl_compat::gl_compat ALIAS gl_compat)
 add_library(gl_compat::gl_compat_static ALIAS gl_compat_static)
+
+# GLUT on GLFW and the headless runner (issue 8): a separate library, gl_compat_glut.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/glut/CMakeLists.txt)
+  add_subdirectory(glut)
+endif()

@@ -78,6 +78,12 @@ class Context {
 
   VertexState vertexState;
   RasterState rasterState;
+
+  // Display lists (src/state/dlist/): the list name space, shared with an OSMesa share
+  // context, and the list being compiled between glNewList and glEndList (null otherwise).
+  // shared_ptr so that this header needs only the declarations.
+  std::shared_ptr<struct DisplayLists> lists;
+  std::shared_ptr<struct ListBuilder> compiling;
 };
 
 // Records an error on the current context, if there is one (used by generated stubs).
