@@ -84,6 +84,8 @@ class Context {
   // shared_ptr so that this header needs only the declarations.
   std::shared_ptr<struct DisplayLists> lists;
   std::shared_ptr<struct ListBuilder> compiling;
+  // Evaluator maps, grids and enables (src/eval/, GL 1.5 §5.1); created on first use.
+  std::shared_ptr<struct EvalState> eval;
 };
 
 // Records an error on the current context, if there is one (used by generated stubs).
