@@ -6,37 +6,15 @@
 #include <cmath>
 #include <initializer_list>
 
-#include "CaseUtil.h"
+#include "LightUtil.h"
 
 namespace {
 
-void camera() {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glFrustum(-0.6, 0.6, -0.6, 0.6, 1, 30);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-}
-
-// A square grid in the z = 0 plane, [-s, s]^2, n x n cells, normal +z.
-void grid(float s, int n) {
-  glNormal3f(0, 0, 1);
-  for (int j = 0; j < n; ++j) {
-    glBegin(GL_QUAD_STRIP);
-    for (int i = 0; i <= n; ++i)
-      for (int k : {j + 1, j}) glVertex3f(-s + 2 * s * float(i) / float(n), -s + 2 * s * float(k) / float(n), 0);
-    glEnd();
-  }
-}
-
-void lightv(GLenum l, GLenum p, float a, float b, float c, float d) {
-  const float v[4] = {a, b, c, d};
-  glLightfv(l, p, v);
-}
+using namespace conf::light;
 
 // A plane facing the eye at z = -3 and a spot 2 units in front of it, pointing at it.
 void spotScene(float cutoff, float exponent) {
-  camera();
+  camera(false);
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
   const float black[4] = {0, 0, 0, 1};
@@ -73,7 +51,7 @@ CONF_CASE(spot_exponent_max_cutoff_90, "spot", 64, 64) {
 // Spot direction given under a rotated modelview (taken into eye space by its upper 3x3) on a
 // tilted plane.
 CONF_CASE(spot_rotated_direction, "lighting spot", 64, 64) {
-  camera();
+  camera(false);
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT2);
   lightv(GL_LIGHT2, GL_DIFFUSE, 1, 0.9f, 0.6f, 1);
@@ -108,7 +86,7 @@ CONF_CASE(spot_attenuated_specular, "lighting spot", 64, 64) {
 // A directional light with a cone: the spot factor uses the light's direction, the same for
 // every vertex (all in or all out): here all in, exponent 3.
 CONF_CASE(spot_directional_light, "spot", 48, 48) {
-  camera();
+  camera(false);
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
   lightv(GL_LIGHT0, GL_POSITION, 0, 0, 1, 0);
@@ -121,7 +99,7 @@ CONF_CASE(spot_directional_light, "spot", 48, 48) {
 
 // Three coloured spots overlapping on a plane.
 CONF_CASE(spot_three_colored, "lighting spot", 64, 64) {
-  camera();
+  camera(false);
   glEnable(GL_LIGHTING);
   const float black[4] = {0, 0, 0, 1};
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);

@@ -6,29 +6,11 @@
 #include <cmath>
 #include <initializer_list>
 
-#include "CaseUtil.h"
+#include "LightUtil.h"
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
-
-void camera() {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glFrustum(-0.6, 0.6, -0.6, 0.6, 1, 30);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glEnable(GL_DEPTH_TEST);  // closed meshes: the near side wins whatever the strip order
-}
-
-void lightv(GLenum l, GLenum p, float a, float b, float c, float d) {
-  const float v[4] = {a, b, c, d};
-  glLightfv(l, p, v);
-}
-void materialv(GLenum f, GLenum p, float a, float b, float c, float d) {
-  const float v[4] = {a, b, c, d};
-  glMaterialfv(f, p, v);
-}
+using namespace conf::light;
 
 // An open cylinder along y, radius r, height h, outward normals, counter-clockwise from outside;
 // with colors, each vertex gets a colour ramping around the cylinder (for COLOR_MATERIAL);
