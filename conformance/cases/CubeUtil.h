@@ -11,11 +11,11 @@
 #include <initializer_list>
 #include <vector>
 
-#include "CaseUtil.h"
+#include "MeshUtil.h"
 
 namespace cube {
 
-constexpr float kPi = 3.14159265358979f;
+using conf::mesh::kPi;
 
 inline GLenum faceTarget(int face) { return GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face); }
 
@@ -192,40 +192,15 @@ inline void genSTR(GLenum mode) {
   glEnable(GL_TEXTURE_GEN_R);
 }
 
-// A latitude-longitude sphere of radius r with unit normals, triangle strips per stack; with
-// `uv` it also gives unit 0 a (longitude, latitude) coordinate for a base texture.
+// A latitude-longitude sphere of radius r with unit normals; with `uv` it also gives unit 0 a
+// (longitude, latitude) coordinate for a base texture.
 inline void sphere(float r, int slices, int stacks, bool uv = false) {
-  for (int j = 0; j < stacks; ++j) {
-    const float t0 = kPi * float(j) / float(stacks), t1 = kPi * float(j + 1) / float(stacks);
-    glBegin(GL_TRIANGLE_STRIP);
-    for (int i = 0; i <= slices; ++i) {
-      const float p = 2 * kPi * float(i) / float(slices);
-      for (float t : {t1, t0}) {
-        const float n[3] = {std::sin(t) * std::cos(p), std::cos(t), std::sin(t) * std::sin(p)};
-        if (uv) glMultiTexCoord2f(GL_TEXTURE0, 2 * float(i) / float(slices), t / kPi);
-        glNormal3fv(n);
-        glVertex3f(n[0] * r, n[1] * r, n[2] * r);
-      }
-    }
-    glEnd();
-  }
+  conf::mesh::sphere(r, 1, slices, stacks, [&](int i, float t, const float*) {
+    if (uv) glMultiTexCoord2f(GL_TEXTURE0, 2 * float(i) / float(slices), t / kPi);
+  });
 }
 
 // A torus about the z axis: ring radius R, tube radius r, normals of length nlen.
-inline void torus(float R, float r, float nlen, int rings, int sides) {
-  for (int i = 0; i < rings; ++i) {
-    const float a0 = 2 * kPi * float(i) / float(rings), a1 = 2 * kPi * float(i + 1) / float(rings);
-    glBegin(GL_QUAD_STRIP);
-    for (int j = 0; j <= sides; ++j) {
-      const float b = 2 * kPi * float(j) / float(sides);
-      for (float a : {a0, a1}) {
-        const float n[3] = {std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b)};
-        glNormal3f(n[0] * nlen, n[1] * nlen, n[2] * nlen);
-        glVertex3f((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b));
-      }
-    }
-    glEnd();
-  }
-}
+using conf::mesh::torus;
 
 }  // namespace cube

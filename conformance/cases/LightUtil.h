@@ -1,17 +1,16 @@
 // conformance/cases/LightUtil.h — what the lighting cases share: the camera, vector setters for
-// lights and materials, and the meshes with a unit normal per vertex (a sphere of triangle
-// strips with texture coordinates, a torus and a grid of quad strips). Every mesh is emitted
-// with the same float arithmetic on both sides, fine enough that Gouraud interpolation of the
-// vertex colours is what the pixels compare.
+// lights and materials, and meshes with a unit normal per vertex (MeshUtil.h's sphere with
+// texture coordinates and torus, and a grid of quad strips), each fine enough that Gouraud
+// interpolation of the vertex colours is what the pixels compare.
 #pragma once
 #include <cmath>
 #include <initializer_list>
 
-#include "CaseUtil.h"
+#include "MeshUtil.h"
 
 namespace conf::light {
 
-constexpr float kPi = 3.14159265358979f;
+using mesh::kPi;
 
 // A frustum looking down -z; depth testing for closed meshes, whose near side must win whatever
 // the strip order.
@@ -33,39 +32,15 @@ inline void materialv(GLenum f, GLenum p, float a, float b, float c, float d) {
   glMaterialfv(f, p, v);
 }
 
-// A sphere of radius r with unit normals and texture coordinates, triangle strips per stack.
+// A sphere of radius r with unit normals and texture coordinates (longitude, latitude).
 inline void sphere(float r, int slices, int stacks) {
-  for (int j = 0; j < stacks; ++j) {
-    const float t0 = kPi * float(j) / float(stacks), t1 = kPi * float(j + 1) / float(stacks);
-    glBegin(GL_TRIANGLE_STRIP);
-    for (int i = 0; i <= slices; ++i) {
-      const float p = 2 * kPi * float(i) / float(slices);
-      for (float t : {t1, t0}) {
-        const float n[3] = {std::sin(t) * std::cos(p), std::cos(t), std::sin(t) * std::sin(p)};
-        glTexCoord2f(float(i) / float(slices), t / kPi);
-        glNormal3f(n[0], n[1], n[2]);
-        glVertex3f(n[0] * r, n[1] * r, n[2] * r);
-      }
-    }
-    glEnd();
-  }
+  mesh::sphere(r, 1, slices, stacks, [&](int i, float t, const float*) {
+    glTexCoord2f(float(i) / float(slices), t / kPi);
+  });
 }
 
 // A torus about the z axis: ring radius R, tube radius r, unit normals.
-inline void torus(float R, float r, int rings, int sides) {
-  for (int i = 0; i < rings; ++i) {
-    const float a0 = 2 * kPi * float(i) / float(rings), a1 = 2 * kPi * float(i + 1) / float(rings);
-    glBegin(GL_QUAD_STRIP);
-    for (int j = 0; j <= sides; ++j) {
-      const float b = 2 * kPi * float(j) / float(sides);
-      for (float a : {a0, a1}) {
-        glNormal3f(std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b));
-        glVertex3f((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b));
-      }
-    }
-    glEnd();
-  }
-}
+inline void torus(float R, float r, int rings, int sides) { mesh::torus(R, r, 1, rings, sides); }
 
 // A square grid in the z = 0 plane, [-s, s]^2, n x n cells, normal +z.
 inline void grid(float s, int n) {

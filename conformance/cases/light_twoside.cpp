@@ -35,20 +35,9 @@ void cylinder(float r, float h, int slices, int stacks, bool colors, bool stackC
 
 // A sphere with unit normals and a colour per vertex.
 void colorSphere(float r, int slices, int stacks) {
-  for (int j = 0; j < stacks; ++j) {
-    const float t0 = kPi * float(j) / float(stacks), t1 = kPi * float(j + 1) / float(stacks);
-    glBegin(GL_TRIANGLE_STRIP);
-    for (int i = 0; i <= slices; ++i) {
-      const float p = 2 * kPi * float(i) / float(slices);
-      for (float t : {t1, t0}) {
-        const float n[3] = {std::sin(t) * std::cos(p), std::cos(t), std::sin(t) * std::sin(p)};
-        glColor4f(0.5f + 0.5f * n[0], 0.5f + 0.5f * n[1], 0.5f - 0.5f * n[2], 0.5f + 0.5f * n[1]);
-        glNormal3f(n[0], n[1], n[2]);
-        glVertex3f(n[0] * r, n[1] * r, n[2] * r);
-      }
-    }
-    glEnd();
-  }
+  conf::mesh::sphere(r, 1, slices, stacks, [](int, float, const float* n) {
+    glColor4f(0.5f + 0.5f * n[0], 0.5f + 0.5f * n[1], 0.5f - 0.5f * n[2], 0.5f + 0.5f * n[1]);
+  });
 }
 
 // The cylinder scene: LIGHT0 from the upper left, a front material and a distinct back one.

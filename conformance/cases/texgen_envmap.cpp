@@ -10,12 +10,12 @@
 #include <cmath>
 #include <initializer_list>
 
-#include "CaseUtil.h"
+#include "MeshUtil.h"
 #include "TexgenUtil.h"
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
+using conf::mesh::kPi;
 
 // The generated mode on the coordinates in `coords` (a string of "strq" letters).
 void gen(const char* coords, GLenum mode) {
@@ -43,39 +43,9 @@ void camera() {
   glLoadIdentity();
 }
 
-// A sphere of radius r, its normals of length nlen along the radius; triangle strips per stack.
-void sphere(float r, float nlen, int slices, int stacks) {
-  for (int j = 0; j < stacks; ++j) {
-    const float t0 = kPi * float(j) / float(stacks), t1 = kPi * float(j + 1) / float(stacks);
-    glBegin(GL_TRIANGLE_STRIP);
-    for (int i = 0; i <= slices; ++i) {
-      const float p = 2 * kPi * float(i) / float(slices);
-      for (float t : {t1, t0}) {
-        const float n[3] = {std::sin(t) * std::cos(p), std::cos(t), std::sin(t) * std::sin(p)};
-        glNormal3f(n[0] * nlen, n[1] * nlen, n[2] * nlen);
-        glVertex3f(n[0] * r, n[1] * r, n[2] * r);
-      }
-    }
-    glEnd();
-  }
-}
-
-// A torus about the z axis: ring radius R, tube radius r, normals of length nlen.
-void torus(float R, float r, float nlen, int rings, int sides) {
-  for (int i = 0; i < rings; ++i) {
-    const float a0 = 2 * kPi * float(i) / float(rings), a1 = 2 * kPi * float(i + 1) / float(rings);
-    glBegin(GL_QUAD_STRIP);
-    for (int j = 0; j <= sides; ++j) {
-      const float b = 2 * kPi * float(j) / float(sides);
-      for (float a : {a0, a1}) {
-        const float n[3] = {std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b)};
-        glNormal3f(n[0] * nlen, n[1] * nlen, n[2] * nlen);
-        glVertex3f((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b));
-      }
-    }
-    glEnd();
-  }
-}
+// A sphere of radius r, its normals of length nlen along the radius; a torus about the z axis.
+void sphere(float r, float nlen, int slices, int stacks) { conf::mesh::sphere(r, nlen, slices, stacks); }
+using conf::mesh::torus;
 
 // A quad of 4 x 4 cells in the xy plane whose normals tilt across it (a "bumpy" flat patch).
 void tiltedQuad(float size) {
