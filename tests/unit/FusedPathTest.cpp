@@ -27,20 +27,9 @@ using gltest::Rng;
 
 constexpr int W = 101, H = 67;  // odd: partial quads and blocks on the right and top borders
 
-class GenericEnv {
- public:
-  explicit GenericEnv(const char* value) {
-    if (const char* old = std::getenv("GL_COMPAT_GENERIC")) saved_ = old;
-    if (value) setenv("GL_COMPAT_GENERIC", value, 1);
-    else unsetenv("GL_COMPAT_GENERIC");
-  }
-  ~GenericEnv() {
-    if (saved_) setenv("GL_COMPAT_GENERIC", saved_->c_str(), 1);
-    else unsetenv("GL_COMPAT_GENERIC");
-  }
-
- private:
-  std::optional<std::string> saved_;
+// GL_COMPAT_GENERIC for the contexts created in the object's lifetime.
+struct GenericEnv : gltest::ScopedEnv {
+  explicit GenericEnv(const char* value) : ScopedEnv("GL_COMPAT_GENERIC", value) {}
 };
 
 void ortho() { gltest::windowOrtho(W, H); }

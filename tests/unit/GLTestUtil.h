@@ -10,8 +10,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -97,6 +99,28 @@ inline GLCompatStats stats() {
   gl_compatGetStats(&s);
   return s;
 }
+
+// Sets (value) or unsets (nullptr) an environment variable for the object's lifetime and restores
+// what the process had before. Contexts read GL_COMPAT_GENERIC, GL_COMPAT_THREADS ... when they
+// are created, so a context made inside the scope keeps the setting.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) saved_ = old;
+    if (value) setenv(name, value, 1);
+    else unsetenv(name);
+  }
+  ~ScopedEnv() {
+    if (saved_) setenv(name_.c_str(), saved_->c_str(), 1);
+    else unsetenv(name_.c_str());
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  std::string name_;
+  std::optional<std::string> saved_;
+};
 
 // SplitMix64: the same sequence everywhere (std:: distributions are implementation-defined).
 class Rng {

@@ -24,22 +24,9 @@ using gltest::Rng;
 
 constexpr int W = 97, H = 79;  // odd: quads on the right and top borders are partial
 
-// Sets (or unsets, for nullptr) GL_COMPAT_GENERIC for the lifetime of the object, restoring
-// what the process had before.
-class GenericEnv {
- public:
-  explicit GenericEnv(const char* value) {
-    if (const char* old = std::getenv("GL_COMPAT_GENERIC")) saved_ = old;
-    if (value) setenv("GL_COMPAT_GENERIC", value, 1);
-    else unsetenv("GL_COMPAT_GENERIC");
-  }
-  ~GenericEnv() {
-    if (saved_) setenv("GL_COMPAT_GENERIC", saved_->c_str(), 1);
-    else unsetenv("GL_COMPAT_GENERIC");
-  }
-
- private:
-  std::optional<std::string> saved_;
+// GL_COMPAT_GENERIC for the contexts created in the object's lifetime.
+struct GenericEnv : gltest::ScopedEnv {
+  explicit GenericEnv(const char* value) : ScopedEnv("GL_COMPAT_GENERIC", value) {}
 };
 
 // A context whose GL_COMPAT_GENERIC setting is fixed when it is created (Context.cpp reads the

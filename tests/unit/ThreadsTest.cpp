@@ -31,23 +31,8 @@ struct Frame {
 };
 
 // Sets GL_COMPAT_THREADS for the contexts created in its lifetime; restores it after.
-class ThreadsEnv {
- public:
-  explicit ThreadsEnv(unsigned n) {
-    if (const char* old = std::getenv("GL_COMPAT_THREADS")) {
-      had_ = true;
-      old_ = old;
-    }
-    setenv("GL_COMPAT_THREADS", std::to_string(n).c_str(), 1);
-  }
-  ~ThreadsEnv() {
-    if (had_) setenv("GL_COMPAT_THREADS", old_.c_str(), 1);
-    else unsetenv("GL_COMPAT_THREADS");
-  }
-
- private:
-  bool had_ = false;
-  std::string old_;
+struct ThreadsEnv : gltest::ScopedEnv {
+  explicit ThreadsEnv(unsigned n) : ScopedEnv("GL_COMPAT_THREADS", std::to_string(n).c_str()) {}
 };
 
 using Scene = std::function<void(int w, int h)>;
