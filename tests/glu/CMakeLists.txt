@@ -1,6 +1,9 @@
-# tests/glu/CMakeLists.txt — GLU mipmaps byte for byte against Debian's libGLU: the same dump
+# tests/glu/CMakeLists.txt — GLU byte for byte against Debian's libGLU. Mipmaps: the same dump
 # program built against us and against -lOSMesa -lGLU (cmake/DualBuild.cmake), and a CTest test
-# that runs both and compares every level of every case.
+# that runs both and compares every level of every case. Quadrics: QuadricTrace.cpp defines the
+# GL calls GLU makes and records them; built with our src/glu/GluQuadric*.cpp and with Debian's
+# -lGLU alone (no GL library: the program's own glBegin/glVertex3f... satisfy libGLU), the two
+# recordings must be identical.
 include(${PROJECT_SOURCE_DIR}/cmake/DualBuild.cmake)
 gl_compat_dual_program(glu_mipmap_dump SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/GluMipmapDump.cpp)
 add_executable(glu_mipmap_compare ${CMAKE_CURRENT_SOURCE_DIR}/GluMipmapCompare.cpp)
@@ -12,4 +15,21 @@ if(TARGET glu_mipmap_dump_ref)
             $<TARGET_FILE:glu_mipmap_dump_ours> $<TARGET_FILE:glu_mipmap_dump_ref>
             $<TARGET_FILE:glu_mipmap_compare> ${GLU_OUT})
   set_tests_properties(glu_mipmaps_bytewise PROPERTIES LABELS unit TIMEOUT 120)
+endif()
+
+file(GLOB GLU_QUADRIC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/glu/GluQuadric*.cpp)
+add_executable(glu_quadric_trace_ours ${CMAKE_CURRENT_SOURCE_DIR}/QuadricTrace.cpp ${GLU_QUADRIC_SOURCES})
+target_include_directories(glu_quadric_trace_ours PRIVATE ${PROJECT_SOURCE_DIR}/include/gl_compat ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(glu_quadric_trace_ours PRIVATE ${GL_COMPAT_WARNINGS})
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_options(glu_quadric_trace_ours PRIVATE -march=x86-64-v2)  # as the library
+endif()
+if(GL_COMPAT_REF_GLU AND NOT GL_COMPAT_SANITIZE)
+  add_executable(glu_quadric_trace_ref ${CMAKE_CURRENT_SOURCE_DIR}/QuadricTrace.cpp)
+  target_link_libraries(glu_quadric_trace_ref PRIVATE ${GL_COMPAT_REF_GLU})
+  target_compile_options(glu_quadric_trace_ref PRIVATE ${GL_COMPAT_WARNINGS})
+  add_test(NAME glu_quadrics_trace
+    COMMAND sh -c "\"$0\" \"$2/quadric_ours.txt\" && \"$1\" \"$2/quadric_ref.txt\" && cmp \"$2/quadric_ours.txt\" \"$2/quadric_ref.txt\""
+            $<TARGET_FILE:glu_quadric_trace_ours> $<TARGET_FILE:glu_quadric_trace_ref> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(glu_quadrics_trace PROPERTIES LABELS unit TIMEOUT 120)
 endif()
