@@ -4,19 +4,14 @@
 
 #include <cstring>
 
+#include "raster/SimdLevel.h"
 #include "texture/SampleTable.h"
 
 namespace gl_compat::fused {
 
 namespace {
 
-bool cpuHasAvx2Fma() {
-  static const bool has = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") != 0 && __builtin_cpu_supports("fma") != 0;
-  }();
-  return has;
-}
+bool cpuHasAvx2Fma() { return simdAllows(SimdLevel::Avx2); }  // the CPU's, capped by GL_COMPAT_SIMD
 
 bool sameKey(const RasterKey& a, const RasterKey& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -41,7 +36,7 @@ CoreFn selectFusedCore(const RasterKey& key, const TextureUniforms& tu) {
   const sample::WrapClass wc = wrap == 0 ? sample::WrapClass::Repeat : sample::WrapClass::Edge;
   const sample::Arith a = key.llvmpipeNumerics ? sample::Arith::LlvmAos : sample::Arith::Exact;
   if (v.sample != sample::sampleFn2D(v.minFilter, v.magFilter, wc, a) &&
-      !(sample::cpuHasAvx2() && v.sample == sample::sampleFn2DAvx2(v.minFilter, v.magFilter, wc, a)))
+      !(simdAllows(SimdLevel::Avx2) && v.sample == sample::sampleFn2DAvx2(v.minFilter, v.magFilter, wc, a)))
     return nullptr;
   return key.llvmpipeNumerics ? fusedCoreLlvmpipe(ki, filter, wrap) : fusedCoreExact(ki, filter, wrap);
 #else

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "raster/SimdLevel.h"
 #include "texture/SampleTable.h"
 
 namespace gl_compat {
@@ -84,7 +85,7 @@ SampleQuadFn selectSampleFn(const SamplerView& v) {
   WrapClass wc = WrapClass::Generic;
   if (v.wrap[0] == Wrap::Repeat && v.wrap[1] == Wrap::Repeat) wc = WrapClass::Repeat;
   else if (v.wrap[0] == Wrap::ClampToEdge && v.wrap[1] == Wrap::ClampToEdge) wc = WrapClass::Edge;
-  if (wc != WrapClass::Generic && cpuHasAvx2()) return sampleFn2DAvx2(v.minFilter, v.magFilter, wc, a);
+  if (wc != WrapClass::Generic && simdAllows(SimdLevel::Avx2)) return sampleFn2DAvx2(v.minFilter, v.magFilter, wc, a);
   return sampleFn2D(v.minFilter, v.magFilter, wc, a);
 }
 
