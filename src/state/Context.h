@@ -7,6 +7,7 @@
 
 #include "raster/Framebuffer.h"
 #include "raster/Raster.h"
+#include "state/AccumBuffer.h"
 #include "state/ArrayState.h"
 #include "state/GLState.h"
 #include "vertex/VertexStage.h"
@@ -63,6 +64,7 @@ class Context {
   GLState st;
   ArrayState arrays;  // client vertex arrays, buffer objects, client attribute stack
   Framebuffer fb;
+  AccumBuffer accum;  // when the context was created with accumulation bits (fb.accumBits)
   GLenum osmesaFormat;
   GLenum error = GL_NO_ERROR;
   uint32_t dirty = kDirtyAll;

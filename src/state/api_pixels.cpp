@@ -132,7 +132,7 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask) {
       std::fill(fb.stencil.begin() + row + x0, fb.stencil.begin() + row + x1, v);
     }
   }
-  if ((mask & GL_ACCUM_BUFFER_BIT) && fb.accumBits) reportMissingOnce("the accumulation buffer");
+  if ((mask & GL_ACCUM_BUFFER_BIT) && fb.accumBits) clearAccumBuffer(*ctx);
 }
 
 GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,

@@ -25,9 +25,10 @@ class Context {
   static constexpr size_t kGuardBytes = 4096;
   static constexpr uint8_t kGuardValue = 0xA5;
 
-  Context(int w, int h, GLint depthBits = 24, GLint stencilBits = 8, GLenum format = OSMESA_RGBA)
+  Context(int w, int h, GLint depthBits = 24, GLint stencilBits = 8, GLenum format = OSMESA_RGBA,
+          GLint accumBits = 0)
       : w_(w), h_(h), storage_(kGuardBytes * 2 + size_t(w) * size_t(h) * 4, kGuardValue) {
-    ctx_ = OSMesaCreateContextExt(format, depthBits, stencilBits, 0, nullptr);
+    ctx_ = OSMesaCreateContextExt(format, depthBits, stencilBits, accumBits, nullptr);
     if (ctx_) current_ = OSMesaMakeCurrent(ctx_, pixels(), GL_UNSIGNED_BYTE, w, h) == GL_TRUE;
   }
   ~Context() {
