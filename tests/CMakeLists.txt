@@ -26,3 +26,4 @@ add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/glu ${CMAKE_CURRENT_BINARY_DIR}/glu
 
 # Stress tests (issue 5): numerical stability at the extremes, label `stress`.
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/stress ${CMAKE_CURRENT_BINARY_DIR}/stress)
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/glut ${CMAKE_CURRENT_BINARY_DIR}/glut)  # GLUT tests (issue 8), labels glut/window

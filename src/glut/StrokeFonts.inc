@@ -1,0 +1,3 @@
+// Placeholder until the stroke data is generated: advances only.
+const StrokeGlyph kStrokeRomanGlyphs[128] = {};
+const StrokeGlyph kStrokeMonoRomanGlyphs[128] = {};
