@@ -16,33 +16,6 @@ namespace gl_compat {
 
 namespace {
 
-struct Field {
-  uint8_t shift, bits;
-};
-struct PackedLayout {
-  int n;
-  Field f[4];
-};
-
-// Component i of the packed types, in the order of the format's components (§3.6.4, Table 3.8).
-bool packedLayout(GLenum type, PackedLayout* out) {
-  switch (type) {
-    case GL_UNSIGNED_BYTE_3_3_2: *out = {3, {{5, 3}, {2, 3}, {0, 2}}}; return true;
-    case GL_UNSIGNED_BYTE_2_3_3_REV: *out = {3, {{0, 3}, {3, 3}, {6, 2}}}; return true;
-    case GL_UNSIGNED_SHORT_5_6_5: *out = {3, {{11, 5}, {5, 6}, {0, 5}}}; return true;
-    case GL_UNSIGNED_SHORT_5_6_5_REV: *out = {3, {{0, 5}, {5, 6}, {11, 5}}}; return true;
-    case GL_UNSIGNED_SHORT_4_4_4_4: *out = {4, {{12, 4}, {8, 4}, {4, 4}, {0, 4}}}; return true;
-    case GL_UNSIGNED_SHORT_4_4_4_4_REV: *out = {4, {{0, 4}, {4, 4}, {8, 4}, {12, 4}}}; return true;
-    case GL_UNSIGNED_SHORT_5_5_5_1: *out = {4, {{11, 5}, {6, 5}, {1, 5}, {0, 1}}}; return true;
-    case GL_UNSIGNED_SHORT_1_5_5_5_REV: *out = {4, {{0, 5}, {5, 5}, {10, 5}, {15, 1}}}; return true;
-    case GL_UNSIGNED_INT_8_8_8_8: *out = {4, {{24, 8}, {16, 8}, {8, 8}, {0, 8}}}; return true;
-    case GL_UNSIGNED_INT_8_8_8_8_REV: *out = {4, {{0, 8}, {8, 8}, {16, 8}, {24, 8}}}; return true;
-    case GL_UNSIGNED_INT_10_10_10_2: *out = {4, {{22, 10}, {12, 10}, {2, 10}, {0, 2}}}; return true;
-    case GL_UNSIGNED_INT_2_10_10_10_REV: *out = {4, {{0, 10}, {10, 10}, {20, 10}, {30, 2}}}; return true;
-    default: return false;
-  }
-}
-
 // Reverses the first `bytes` (1, 2 or 4) bytes of b. Written out because GCC 12 mistakes
 // std::reverse on a runtime length for an overflow (-Wstringop-overflow).
 inline void reverseBytes(uint8_t b[4], int bytes) {
@@ -162,6 +135,24 @@ float quantizeDepth(double z, int bits) {
 }
 
 }  // namespace
+
+bool packedLayout(GLenum type, PackedLayout* out) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE_3_3_2: *out = {3, {{5, 3}, {2, 3}, {0, 2}}}; return true;
+    case GL_UNSIGNED_BYTE_2_3_3_REV: *out = {3, {{0, 3}, {3, 3}, {6, 2}}}; return true;
+    case GL_UNSIGNED_SHORT_5_6_5: *out = {3, {{11, 5}, {5, 6}, {0, 5}}}; return true;
+    case GL_UNSIGNED_SHORT_5_6_5_REV: *out = {3, {{0, 5}, {5, 6}, {11, 5}}}; return true;
+    case GL_UNSIGNED_SHORT_4_4_4_4: *out = {4, {{12, 4}, {8, 4}, {4, 4}, {0, 4}}}; return true;
+    case GL_UNSIGNED_SHORT_4_4_4_4_REV: *out = {4, {{0, 4}, {4, 4}, {8, 4}, {12, 4}}}; return true;
+    case GL_UNSIGNED_SHORT_5_5_5_1: *out = {4, {{11, 5}, {6, 5}, {1, 5}, {0, 1}}}; return true;
+    case GL_UNSIGNED_SHORT_1_5_5_5_REV: *out = {4, {{0, 5}, {5, 5}, {10, 5}, {15, 1}}}; return true;
+    case GL_UNSIGNED_INT_8_8_8_8: *out = {4, {{24, 8}, {16, 8}, {8, 8}, {0, 8}}}; return true;
+    case GL_UNSIGNED_INT_8_8_8_8_REV: *out = {4, {{0, 8}, {8, 8}, {16, 8}, {24, 8}}}; return true;
+    case GL_UNSIGNED_INT_10_10_10_2: *out = {4, {{22, 10}, {12, 10}, {2, 10}, {0, 2}}}; return true;
+    case GL_UNSIGNED_INT_2_10_10_10_REV: *out = {4, {{0, 10}, {10, 10}, {20, 10}, {30, 2}}}; return true;
+    default: return false;
+  }
+}
 
 uint32_t unormToUnorm(uint32_t x, int srcBits, int dstBits) {
   if (srcBits == dstBits) return x;

@@ -55,6 +55,17 @@ void packImage(const PixelStoreModes& modes, const TexImage& img, GLenum format,
 // undefined; they are zero (transparent black / depth 0) here.
 void clearImage(TexImage& img);
 
+// The fields of a packed pixel type (GL 1.2's UNSIGNED_SHORT_5_6_5 ...), in the order of the
+// format's components (§3.6.4, Table 3.8); false for a type that is not packed.
+struct PackedField {
+  uint8_t shift, bits;
+};
+struct PackedLayout {
+  int n;
+  PackedField f[4];
+};
+bool packedLayout(GLenum type, PackedLayout* out);
+
 // Mesa's integer conversions (format_utils.h), exposed for the tests.
 uint32_t unormToUnorm(uint32_t x, int srcBits, int dstBits);
 
