@@ -1,5 +1,6 @@
 // src/glu/GluMatrix.cpp — the GLU matrix helpers and strings: gluPerspective, gluLookAt,
-// gluOrtho2D, gluProject, gluUnProject, gluErrorString, gluGetString (GLU 1.3 §4, §2).
+// gluOrtho2D, gluPickMatrix, gluProject, gluUnProject, gluUnProject4, gluErrorString,
+// gluGetString (GLU 1.3 §4, §2).
 // The arithmetic follows SGI's GLU as Debian ships it (gluLookAt in float, the others in
 // double) so the matrices come out bit-identical.
 #include <GL/glu.h>
@@ -132,6 +133,38 @@ GLAPI GLint GLAPIENTRY gluUnProject(GLdouble winx, GLdouble winy, GLdouble winz,
   *objy = out[1] / out[3];
   *objz = out[2] / out[3];
   return GL_TRUE;
+}
+
+// GLU 1.3 §4.2: the inverse of gluUnProject with an explicit clip w and depth range; the result
+// is not divided by w (objW returns it).
+GLAPI GLint GLAPIENTRY gluUnProject4(GLdouble winx, GLdouble winy, GLdouble winz, GLdouble clipw,
+                                     const GLdouble model[16], const GLdouble proj[16], const GLint viewport[4],
+                                     GLdouble nearVal, GLdouble farVal, GLdouble* objx, GLdouble* objy,
+                                     GLdouble* objz, GLdouble* objw) {
+  GLdouble pm[16], inv[16];
+  multMatrices(proj, model, pm);
+  if (!invert(pm, inv)) return GL_FALSE;
+  GLdouble in[4] = {(winx - viewport[0]) / viewport[2], (winy - viewport[1]) / viewport[3],
+                    (winz - nearVal) / (farVal - nearVal), clipw},
+           out[4];
+  for (int i = 0; i < 3; ++i) in[i] = in[i] * 2 - 1;
+  multMatrixVec(inv, in, out);
+  if (out[3] == 0.0) return GL_FALSE;
+  *objx = out[0];
+  *objy = out[1];
+  *objz = out[2];
+  *objw = out[3];
+  return GL_TRUE;
+}
+
+// GLU 1.3 §4.1: a projection that maps the deltax x deltay region centred at (x, y) of the
+// viewport onto the whole viewport, multiplied onto the current matrix (translate, then scale,
+// in float as SGI's GLU issues them). A non-positive region changes nothing.
+GLAPI void GLAPIENTRY gluPickMatrix(GLdouble x, GLdouble y, GLdouble deltax, GLdouble deltay, GLint viewport[4]) {
+  if (deltax <= 0 || deltay <= 0) return;
+  glTranslatef(GLfloat((viewport[2] - 2 * (x - viewport[0])) / deltax),
+               GLfloat((viewport[3] - 2 * (y - viewport[1])) / deltay), 0);
+  glScalef(GLfloat(viewport[2] / deltax), GLfloat(viewport[3] / deltay), 1.0f);
 }
 
 GLAPI const GLubyte* GLAPIENTRY gluErrorString(GLenum code) {
