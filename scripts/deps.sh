@@ -16,7 +16,7 @@ case "${1:-build}" in
 esac
 case "${1:-build}" in
   bench) need+=(python3-matplotlib) ;;
-  fonts) need+=(xfonts-base xfonts-75dpi) ;;
+  fonts) need+=(xfonts-base xfonts-75dpi hershey-fonts-data) ;;
 esac
 missing=()
 for p in "${need[@]}"; do

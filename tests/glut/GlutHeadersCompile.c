@@ -71,6 +71,12 @@ int main(int argc, char** argv) {
   CHECK(glutBitmapHeight(GLUT_BITMAP_8_BY_13) == 14 && glutBitmapHeight(GLUT_BITMAP_HELVETICA_18) == 23);
   CHECK(glutBitmapWidth((void*)0, 'A') == 0);
   CHECK(glutStrokeHeight(GLUT_STROKE_ROMAN) > 152.0f && glutStrokeHeight(GLUT_STROKE_ROMAN) < 153.0f);
+  /* Stroke fonts: Mono Roman's fixed 104.76 cell; Roman's proportional advances. */
+  CHECK(glutStrokeWidthf(GLUT_STROKE_MONO_ROMAN, 'i') > 104.7f && glutStrokeWidthf(GLUT_STROKE_MONO_ROMAN, 'i') < 104.8f);
+  CHECK(glutStrokeWidth(GLUT_STROKE_MONO_ROMAN, 'W') == 105);
+  CHECK(glutStrokeWidth(GLUT_STROKE_ROMAN, 'W') > glutStrokeWidth(GLUT_STROKE_ROMAN, 'i'));
+  CHECK(glutStrokeLength(GLUT_STROKE_ROMAN, (const unsigned char*)"iW") ==
+        (int)(glutStrokeWidthf(GLUT_STROKE_ROMAN, 'i') + glutStrokeWidthf(GLUT_STROKE_ROMAN, 'W') + 0.5f));
 
   glutDestroyWindow(1);
   CHECK(glutGetWindow() == 0);
