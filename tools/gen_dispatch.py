@@ -26,11 +26,19 @@ Run by src/CMakeLists.txt:
    It also defines gl_compat::lookupProc (src/state/ProcTable.h): a sorted name -> address
    table of everything implemented, forwarded or no-op, searched by binary search.
 4. coverage.md lists every declared entry point with its status; "tested" means the name is
-   called (`name(`) in a file under one of the --tests directories.
+   called (`name(`) in a file under one of the --tests directories. Its last column says how a
+   display list treats each GL command.
+5. With --list-table (tools/list_commands.txt), the display-list files of tools/gen_lists.py
+   (ExecNames.h, ListOps.h, ListWrappers.cpp, ListReplay.cpp) are written next to --out-cpp; the
+   custom handlers are looked up in --dlist-sources (src/state/dlist).
+
+Files are rewritten only when their text changes, so a build re-runs the generator after any
+source edit without recompiling what includes the generated headers.
 
 Output is deterministic (no dates), so docs/coverage.md can be refreshed by running it by hand:
     python3 tools/gen_dispatch.py --include include/gl_compat --sources src \\
-        --tests tests conformance/cases --out-cpp /tmp/Dispatch.cpp --out-coverage docs/coverage.md
+        --tests tests conformance/cases --out-cpp /tmp/Dispatch.cpp --out-coverage docs/coverage.md \\
+        --list-table tools/list_commands.txt --dlist-sources src/state/dlist
 """
 
 import argparse
@@ -40,6 +48,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from glspec import norm_type  # noqa: E402  (one spelling of C types for both tools)
+import gen_lists  # noqa: E402  (display lists: tools/list_commands.txt)
 
 PREFIXES = ("gl", "glu", "OSMesa", "gl_compat")
 
@@ -447,7 +456,7 @@ def generate(funcs, implemented, include_dir):
     return "\n".join(out) + "\n", status
 
 
-def coverage(funcs, status, called):
+def coverage(funcs, status, called, klass=None):
     labels = []
     for fn in funcs:
         s, target = status[fn.name]
@@ -488,11 +497,26 @@ def coverage(funcs, status, called):
     tot = [sum(counts[(k, b)] for b in order) for k, _ in kinds]
     out.append("| **total** | %s | **%d** |" % (" | ".join("**%d**" % x for x in tot), sum(tot)))
     out.append("")
-    out.append("| Entry point | Declared in | Status |")
-    out.append("|---|---|---|")
+    if klass:
+        out.append("The display-list column comes from `tools/list_commands.txt` (GL 1.5 §5.4): "
+                   "\"compiled\" commands are")
+        out.append("recorded inside glNewList/glEndList, \"executed immediately\" ones never are; "
+                   "an alias follows its target.")
+        out.append("")
+        out.append("| Entry point | Declared in | Status | Display list |")
+        out.append("|---|---|---|---|")
+    else:
+        out.append("| Entry point | Declared in | Status |")
+        out.append("|---|---|---|")
     for fn, label in zip(funcs, labels):
         where = fn.group if fn.header not in ("gl.h", "glext.h") else "%s %s" % (fn.header, fn.group)
-        out.append("| `%s` | %s | %s |" % (fn.name, where, label))
+        if klass:
+            dl = gen_lists.label(klass[fn.name]) if fn.name in klass else ""
+            if status[fn.name][0] == "alias":
+                dl = "as " + status[fn.name][1]
+            out.append("| `%s` | %s | %s | %s |" % (fn.name, where, label, dl))
+        else:
+            out.append("| `%s` | %s | %s |" % (fn.name, where, label))
     return "\n".join(out) + "\n"
 
 
@@ -500,6 +524,12 @@ def write(path, text):
     d = os.path.dirname(path)
     if d:
         os.makedirs(d, exist_ok=True)
+    try:
+        with open(path, encoding="utf-8", newline="\n") as f:
+            if f.read() == text:
+                return  # unchanged: keep the time stamp (Ninja's restat skips the dependents)
+    except OSError:
+        pass
     with open(path, "w", encoding="utf-8", newline="\n") as f:
         f.write(text)
 
@@ -511,6 +541,8 @@ def main():
     ap.add_argument("--tests", default=[], nargs="*", help="directories scanned for calls")
     ap.add_argument("--out-cpp", required=True)
     ap.add_argument("--out-coverage", required=True)
+    ap.add_argument("--list-table", help="tools/list_commands.txt: display-list classes")
+    ap.add_argument("--dlist-sources", help="src/state/dlist: the hand-written custom handlers")
     args = ap.parse_args()
 
     funcs = declared_functions(args.include)
@@ -526,7 +558,20 @@ def main():
     cpp, status = generate(funcs, impl, args.include)
     called = scan_tests(args.tests)
     write(args.out_cpp, cpp)
-    write(args.out_coverage, coverage(funcs, status, called))
+    klass = None
+    if args.list_table:
+        table = gen_lists.load_table(args.list_table)
+        handlers = gen_lists.scan_custom_handlers(args.dlist_sources or "")
+        files, klass = gen_lists.generate(funcs, impl, table, handlers)
+        out_dir = os.path.dirname(args.out_cpp)
+        for name, text in files.items():
+            write(os.path.join(out_dir, name), text)
+        for fn in funcs:
+            k = klass.get(fn.name)
+            if fn.name in impl and k and k[0] == "none":
+                print("gen_dispatch: warning: %s: %s; it executes at once inside a display list"
+                      % (fn.name, k[1]), file=sys.stderr)
+    write(args.out_coverage, coverage(funcs, status, called, klass))
 
 
 if __name__ == "__main__":

@@ -4,12 +4,15 @@
 //    BGR works like RGB with the bytes swapped.
 //  - Mesa's OSMesaGetProcAddress returns non-NULL for any gl-prefixed name; here it returns
 //    NULL for names gl_compat does not implement, so feature checks tell the truth.
+// A sharelist context shares its display-list name space (GL 1.5 §5.4, state/dlist/); texture
+// objects are not shared yet.
 #include <GL/osmesa.h>
 
 #include <cstdio>
 
 #include "state/Context.h"
 #include "state/ProcTable.h"
+#include "state/dlist/ListBuilder.h"
 
 using namespace gl_compat;
 
@@ -23,30 +26,32 @@ bool validFormat(GLenum f) {
          f == OSMESA_RGB_565;
 }
 
-OSMesaContext create(GLenum format, int depthBits, int stencilBits, int accumBits) {
+OSMesaContext create(GLenum format, int depthBits, int stencilBits, int accumBits, OSMesaContext share) {
   if (!validFormat(format)) return nullptr;  // colour index is not supported, as on Mesa 22
   if (depthBits < 0 || stencilBits < 0 || accumBits < 0) return nullptr;
   // Depth 0/16/24; anything above 16 gives 24 (a request for 32 gives 24, as on Mesa).
   const int depth = depthBits == 0 ? 0 : depthBits <= 16 ? 16 : 24;
   const int stencil = stencilBits > 0 ? 8 : 0;
   const int accum = accumBits > 0 ? 16 : 0;
-  return toHandle(new Context(depth, stencil, accum, format));
+  Context* c = new Context(depth, stencil, accum, format);
+  if (share) shareLists(*c, *fromHandle(share));
+  return toHandle(c);
 }
 
 }  // namespace
 
 extern "C" {
 
-GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext) {
-  return create(format, 24, 8, 0);  // Mesa's defaults: DEFAULT_SOFTWARE_DEPTH_BITS, 8 stencil
+GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist) {
+  return create(format, 24, 8, 0, sharelist);  // Mesa's defaults: DEFAULT_SOFTWARE_DEPTH_BITS, 8 stencil
 }
 
 GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
-                                                      GLint accumBits, OSMesaContext) {
-  return create(format, depthBits, stencilBits, accumBits);
+                                                      GLint accumBits, OSMesaContext sharelist) {
+  return create(format, depthBits, stencilBits, accumBits, sharelist);
 }
 
-GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs, OSMesaContext) {
+GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs, OSMesaContext sharelist) {
   GLenum format = OSMESA_RGBA;
   int depth = 24, stencil = 8, accum = 0, profile = OSMESA_COMPAT_PROFILE, major = 1, minor = 0;
   for (int i = 0; attribs && attribs[i]; i += 2) {
@@ -65,7 +70,7 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs, OS
   // Only a compatibility context of a version we provide can be had.
   if (profile != OSMESA_COMPAT_PROFILE) return nullptr;
   if (major > 1 || (major == 1 && minor > 5)) return nullptr;
-  return create(format, depth, stencil, accum);
+  return create(format, depth, stencil, accum, sharelist);
 }
 
 GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext handle) {
