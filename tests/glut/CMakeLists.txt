@@ -57,3 +57,42 @@ foreach(_lang c cxx)
   add_test(NAME ${_name} COMMAND ${_name})
   set_tests_properties(${_name} PROPERTIES LABELS glut ENVIRONMENT "GL_COMPAT_HEADLESS=1")
 endforeach()
+
+# glut_dual: the same GLUT library built against Debian's OSMesa + GLU (headless only: the window
+# backend is left out), rendering GlutDemo.c; its frames must match ours at the edge-tolerant bar
+# of CompareFrames.cpp. Our GLUT headers come first on the include path, Debian's GL headers after.
+include(${PROJECT_SOURCE_DIR}/cmake/DualBuild.cmake)
+get_property(_glut_headless_sources GLOBAL PROPERTY GL_COMPAT_GLUT_HEADLESS_SOURCES)
+if(GL_COMPAT_REF_OSMESA AND GL_COMPAT_REF_GLU AND NOT GL_COMPAT_SANITIZE AND _glut_headless_sources)
+  set(_ref_inc ${CMAKE_CURRENT_BINARY_DIR}/ref_include)
+  foreach(_h glut.h freeglut.h freeglut_std.h freeglut_ext.h glew.h)
+    configure_file(${PROJECT_SOURCE_DIR}/include/gl_compat/GL/${_h} ${_ref_inc}/GL/${_h} COPYONLY)
+  endforeach()
+  add_library(glut_ref STATIC ${_glut_headless_sources})
+  target_include_directories(glut_ref PUBLIC ${_ref_inc})
+  target_compile_options(glut_ref PRIVATE ${GL_COMPAT_WARNINGS})
+  target_link_libraries(glut_ref PUBLIC ${GL_COMPAT_REF_OSMESA} ${GL_COMPAT_REF_GLU} PRIVATE PkgConfig::GLUT_TEST_OIIO)
+  add_executable(glut_demo_ref GlutDemo.c)
+  target_link_libraries(glut_demo_ref PRIVATE glut_ref PkgConfig::GLUT_TEST_OIIO)
+  set_target_properties(glut_demo_ref PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON LINKER_LANGUAGE CXX)
+  add_executable(glut_compare_frames CompareFrames.cpp)
+  target_link_libraries(glut_compare_frames PRIVATE PkgConfig::GLUT_TEST_OIIO)
+  target_compile_options(glut_compare_frames PRIVATE ${GL_COMPAT_WARNINGS})
+  add_test(NAME glut_dual
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_dual_test.sh $<TARGET_FILE:glut_demo> $<TARGET_FILE:glut_demo_ref>
+            $<TARGET_FILE:glut_compare_frames> ${CMAKE_CURRENT_BINARY_DIR}/dual)
+  set_tests_properties(glut_dual PROPERTIES LABELS glut TIMEOUT 120)
+
+  # glut_dual_shapes: every solid shape (teapot included), ours against the reference.
+  add_executable(glut_shapes GlutShapesDemo.c)
+  target_link_libraries(glut_shapes PRIVATE gl_compat::glut)
+  add_executable(glut_shapes_ref GlutShapesDemo.c)
+  target_link_libraries(glut_shapes_ref PRIVATE glut_ref PkgConfig::GLUT_TEST_OIIO)
+  foreach(_t glut_shapes glut_shapes_ref)
+    target_compile_options(${_t} PRIVATE ${GL_COMPAT_WARNINGS})
+    set_target_properties(${_t} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON LINKER_LANGUAGE CXX)
+  endforeach()
+  add_test(NAME glut_dual_shapes
+    COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/shapes' && mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/shapes' && cd '${CMAKE_CURRENT_BINARY_DIR}/shapes' && GL_COMPAT_HEADLESS=1 GL_COMPAT_OUTPUT=ours%d.png '$<TARGET_FILE:glut_shapes>' && GL_COMPAT_HEADLESS=1 GL_COMPAT_OUTPUT=ref%d.png '$<TARGET_FILE:glut_shapes_ref>' && '$<TARGET_FILE:glut_compare_frames>' ours0.png ref0.png")
+  set_tests_properties(glut_dual_shapes PROPERTIES LABELS glut TIMEOUT 120)
+endif()
