@@ -43,6 +43,13 @@ void dispatchReshapesAndDisplays() {
     if (w->cb.reshape) w->cb.reshape(w->width, w->height);
     else glViewport(0, 0, w->width, w->height);
     w->redisplay = true;
+    // The first time: the window is now on screen (freeglut reports it after the first
+    // configure, before the first display).
+    if ((w = findWindow(id)) && !w->mapped) {
+      w->mapped = true;
+      if (w->cb.windowStatus) w->cb.windowStatus(GLUT_FULLY_RETAINED);
+      else if (w->cb.visibility) w->cb.visibility(GLUT_VISIBLE);
+    }
   }
   for (int id : ids) {
     Window* w = findWindow(id);

@@ -55,6 +55,7 @@ struct Window {
   void* userData = nullptr;
   int cursor = GLUT_CURSOR_INHERIT;
   bool needsReshape = true;
+  bool mapped = false;  // visibility/window-status callbacks told it is visible
   bool redisplay = true;
   bool visible = true;
   bool fullScreen = false;
