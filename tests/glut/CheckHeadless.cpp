@@ -54,7 +54,8 @@ static std::string run(const std::string& demo, const fs::path& dir) {
   fs::create_directories(dir);
   const std::string log = (dir / "log.txt").string();
   const std::string cmd = "cd '" + dir.string() + "' && GL_COMPAT_HEADLESS=3 GL_COMPAT_CLOCK_MS=16 "
-                          "GL_COMPAT_INPUT='1:key:s;2:menu:7' GL_COMPAT_OUTPUT='frame%03d.png' '" +
+                          "GL_COMPAT_INPUT='1:key:s;2:menu:7;2:special:up;2:mouse:0,down,10,20' "
+                          "GL_COMPAT_OUTPUT='frame%03d.png' '" +
                           demo + "' > '" + log + "' 2>&1";
   const int rc = std::system(cmd.c_str());
   CHECK(rc == 0, "%s exited with %d", demo.c_str(), rc);
@@ -79,7 +80,8 @@ int main(int argc, char** argv) {
   CHECK(logA == logB, "the two runs logged different callbacks");
   std::printf("callback log:\n%s", logA.c_str());
   const char* expected[] = {"0 reshape 64 48", "0 display", "16 key 115 0 0 mods 0", "16 timer 1",
-                            "16 display", "32 menu 7", "32 timer 2", "32 display"};
+                            "16 display", "32 menu 7", "32 special 101 0 0", "32 mouse 0 0 10 20",
+                            "32 timer 2", "32 display"};
   size_t pos = 0;
   for (const char* e : expected) {
     const size_t at = logA.find(std::string(e) + "\n", pos);
@@ -107,6 +109,19 @@ int main(int argc, char** argv) {
   CHECK(a[0].px != a[1].px, "frame 0 and 1 are the same (the timer did not animate)");
   // The lit cube (upper right) differs from the background.
   CHECK(!near(a[0].at(50, 12), 26, 51, 153), "frame 0 has no cube at the upper right");
+  // Bad input never crashes: malformed events are skipped, a pattern with other conversions than
+  // one %d is refused (the default is used), the frames are still written.
+  {
+    const fs::path dir = work / "bad";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string cmd = "cd '" + dir.string() + "' && GL_COMPAT_HEADLESS=2 GL_COMPAT_CLOCK_MS=x "
+                            "GL_COMPAT_INPUT='x;5:bogus;1:mouse:9,down;1:key:;1:special:f99;:;1:menu:99;1:reshape:0,0;"
+                            "1:wheel:a,b,c,d;;1:motion:1' GL_COMPAT_OUTPUT='%s%n%d.png' '" +
+                            std::string(argv[1]) + "' > log.txt 2>&1";
+    CHECK(std::system(cmd.c_str()) == 0, "the program failed on malformed GL_COMPAT_* values");
+    CHECK(fs::exists(dir / "frame001.png"), "frames not written with the default pattern after a bad one");
+  }
   if (failures) std::fprintf(stderr, "%d check(s) failed\n", failures);
   else std::printf("glut headless: all checks passed\n");
   return failures ? 1 : 0;
