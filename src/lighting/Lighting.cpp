@@ -58,7 +58,8 @@ struct FaceTerms {
 
 template <bool Lp, bool Fast>
 GL_COMPAT_LIGHT_FMA_CLONES void lightT(const LightingSetup& s, const Vec4& eye, const Vec3f& n, const Vec4& color,
-                                       float* front, float* back, unsigned long long* terms) {
+                                       float* front, float* back, float* frontSpec, float* backSpec,
+                                       unsigned long long* terms) {
   const int faces = s.twoSide ? 2 : 1;
   Color3 col[2], spc[2];
   FaceTerms tr[2];
@@ -163,9 +164,18 @@ GL_COMPAT_LIGHT_FMA_CLONES void lightT(const LightingSetup& s, const Vec4& eye, 
   for (int f = 0; f < faces; ++f) {
     float* out = f ? back : front;
     const Color3& c = col[f];
-    if (s.separateSpecular) {
-      // The colour sum after texturing is not implemented: primary and secondary, each
-      // clamped, are summed here per vertex (exact without texturing).
+    float* spec = f ? backSpec : frontSpec;
+    if (s.separateSpecular && spec) {
+      // The secondary colour, clamped (§2.14.6), goes to the colour sum after texturing (§3.9).
+      const Color3& p = spc[f];
+      out[0] = clamp01(c.r);
+      out[1] = clamp01(c.g);
+      out[2] = clamp01(c.b);
+      spec[0] = clamp01(p.r);
+      spec[1] = clamp01(p.g);
+      spec[2] = clamp01(p.b);
+    } else if (s.separateSpecular) {
+      // No room for a secondary colour: primary and secondary, each clamped, summed per vertex.
       const Color3& p = spc[f];
       out[0] = clamp01(clamp01(c.r) + clamp01(p.r));
       out[1] = clamp01(clamp01(c.g) + clamp01(p.g));
@@ -174,6 +184,7 @@ GL_COMPAT_LIGHT_FMA_CLONES void lightT(const LightingSetup& s, const Vec4& eye, 
       out[0] = clamp01(c.r);
       out[1] = clamp01(c.g);
       out[2] = clamp01(c.b);
+      if (spec) spec[0] = spec[1] = spec[2] = 0.0f;  // lit without SEPARATE_SPECULAR: (0, 0, 0)
     }
     // Alpha is the material's diffuse alpha (§2.14.1).
     out[3] = clamp01(tr[f].diff ? color.w : s.diffuse[f].w);
@@ -296,13 +307,13 @@ LightingSetup buildLighting(const LightingState& st, bool llvmpipe) {
 }
 
 void lightVertex(const LightingSetup& s, const Vec4& eye, const Vec3f& normal, const Vec4& color, float* front,
-                 float* back, unsigned long long* lightTerms) {
+                 float* back, unsigned long long* lightTerms, float* frontSpec, float* backSpec) {
   if (s.llvmpipe) {
-    if (s.fast) lightT<true, true>(s, eye, normal, color, front, back, lightTerms);
-    else lightT<true, false>(s, eye, normal, color, front, back, lightTerms);
+    if (s.fast) lightT<true, true>(s, eye, normal, color, front, back, frontSpec, backSpec, lightTerms);
+    else lightT<true, false>(s, eye, normal, color, front, back, frontSpec, backSpec, lightTerms);
   } else {
-    if (s.fast) lightT<false, true>(s, eye, normal, color, front, back, lightTerms);
-    else lightT<false, false>(s, eye, normal, color, front, back, lightTerms);
+    if (s.fast) lightT<false, true>(s, eye, normal, color, front, back, frontSpec, backSpec, lightTerms);
+    else lightT<false, false>(s, eye, normal, color, front, back, frontSpec, backSpec, lightTerms);
   }
 }
 

@@ -71,9 +71,13 @@ LightingSetup buildLighting(const LightingState& s, bool llvmpipe);
 
 // Lights one vertex: front (and, when two-sided, back) colour, each clamped to [0, 1]. eye is
 // read only when setup.needEye. color is the vertex's current colour (COLOR_MATERIAL).
-// lightTerms counts light × face evaluations.
+// lightTerms counts light × face evaluations. frontSpec/backSpec (3 floats each, may be null):
+// the secondary colour of the colour sum (GL 1.5 §3.9) — the specular part, clamped, with
+// SEPARATE_SPECULAR_COLOR, else (0, 0, 0). Null with SEPARATE_SPECULAR_COLOR: the two are summed
+// into the primary colour per vertex.
 void lightVertex(const LightingSetup& setup, const Vec4& eye, const Vec3f& normal, const Vec4& color,
-                 float* front, float* back, unsigned long long* lightTerms);
+                 float* front, float* back, unsigned long long* lightTerms, float* frontSpec = nullptr,
+                 float* backSpec = nullptr);
 
 // The reference's pow (gallivm lp_build_pow): exp2(log2(x) · y) with gallivm's polynomial
 // approximations; 0 for x <= 0.

@@ -22,8 +22,21 @@ struct RasterKey {
   // Texture units enabled with a complete texture (bit u = unit u), in the order they chain.
   // 0: no texture coordinate is interpolated and no texel fetched.
   uint8_t texUnits = 0;
+  // The per-fragment stages after texturing and around the depth test (GL 1.5 §3.9–4.1.10),
+  // bits of FragOp. 0 (every specialised and fused key): none of them runs, and the quad
+  // pipeline is the one it was before they existed (early depth, no destination read).
+  uint8_t fragOps = 0;
   constexpr bool operator==(const RasterKey&) const = default;
 };
 static_assert(std::is_trivially_copyable_v<RasterKey>);
+
+namespace FragOp {
+inline constexpr uint8_t kColorSum = 1;   // add the secondary colour after texturing (§3.9)
+inline constexpr uint8_t kFog = 2;        // fog after the colour sum (§3.10)
+inline constexpr uint8_t kAlphaTest = 4;  // alpha test (§4.1.4): depth then runs after texturing
+inline constexpr uint8_t kStencil = 8;    // stencil test and ops (§4.1.5), a stencil buffer exists
+inline constexpr uint8_t kBlend = 16;     // blending (§4.1.8), not with kLogicOp
+inline constexpr uint8_t kLogicOp = 32;   // colour logic op (§4.1.10), replaces blending
+}  // namespace FragOp
 
 }  // namespace gl_compat

@@ -21,6 +21,8 @@ struct WinVertex {
   float oow;       // 1 / w_clip
   float color[4];  // clamped to [0,1]
   float tex[8][4]; // (s, t, r, q) after the texture matrix, units of RasterKey::texUnits only
+  float spec[3];   // secondary colour, clamped (FragOp::kColorSum only)
+  float fogc;      // fog coordinate (FragOp::kFog only)
 };
 
 struct RasterState {
@@ -32,6 +34,11 @@ struct RasterState {
   bool forceGeneric = false;   // GL_COMPAT_GENERIC=1
   GLCompatStats* stats = nullptr;
   TextureUniforms tex;         // samplers and env programs of the units in key.texUnits
+  FragmentUniforms frag;       // values of the stages in key.fragOps
+  // Totals of the raster counters, including the fragment-stage ones GLCompatStats has no
+  // field for (Setup.h LocalStats), for tests: summed when a triangle is shaded at once (one
+  // raster thread); triangles kept by the binner are not counted here.
+  mutable LocalStats totals;
   GLCompatTriangleHook hook = nullptr;
   void* hookUser = nullptr;
   // Set when the context rasterizes with more than one thread (GL_COMPAT_THREADS): triangles
@@ -46,8 +53,9 @@ unsigned rasterThreadsFromEnv();
 // Rasterizes one triangle. flatColor is the provoking vertex's colour when the shade model is
 // flat (key.smooth false), else ignored. Culling and degenerate rejection happen here, on the
 // snapped coordinates, as the reference does (SPEC_NOTES 5.1).
+// flatSpec: the provoking vertex's secondary colour (flat shading with FragOp::kColorSum).
 void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex& v1,
-                    const WinVertex& v2, const float* flatColor);
+                    const WinVertex& v2, const float* flatColor, const float* flatSpec = nullptr);
 
 // Shades every triangle still kept by rs.binner. Called at the end of every draw, so nothing
 // outside the raster room (glClear, glReadPixels, flushToUser, stats queries) ever sees a

@@ -186,12 +186,8 @@ constexpr bool indexMatchesTable() {
 static_assert(indexMatchesTable());
 
 // Keys compare as their bytes (no padding: checked here).
-static_assert(sizeof(RasterKey) <= 8 && std::has_unique_object_representations_v<RasterKey>);
-inline uint64_t keyBits(const RasterKey& k) {
-  uint64_t b = 0;
-  std::memcpy(&b, &k, sizeof k);
-  return b;
-}
+static_assert(sizeof(RasterKey) <= 16 && std::has_unique_object_representations_v<RasterKey>);
+inline bool sameKey(const RasterKey& a, const RasterKey& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 inline CoreFn selectCore(const RasterKey& k, bool forceGeneric) {
 #if GL_COMPAT_FMA_CORES
@@ -201,7 +197,7 @@ inline CoreFn selectCore(const RasterKey& k, bool forceGeneric) {
 #endif
   if (!forceGeneric) {
     const size_t i = specialisedIndex(k);
-    if (keyBits(kSpecialised[i]) == keyBits(k)) return fma ? kFmaTable[i] : kTable[i];
+    if (sameKey(kSpecialised[i], k)) return fma ? kFmaTable[i] : kTable[i];
   }
 #if GL_COMPAT_FMA_CORES
   if (fma) return &coreGenericFma;
@@ -291,6 +287,15 @@ void shadeOrKeep(const RasterState& rs, const Setup& s, const RasterKey& key) {
   LocalStats st;
   core(s, *rs.fb, key, st);
   st.addTo(*rs.stats);
+  LocalStats& t = rs.totals;
+  t.quads += st.quads;
+  t.fragments += st.fragments;
+  t.written += st.written;
+  t.blendedFragments += st.blendedFragments;
+  t.stencilFragments += st.stencilFragments;
+  t.foggedQuads += st.foggedQuads;
+  t.alphaTestedQuads += st.alphaTestedQuads;
+  t.samplesPassed += st.samplesPassed;
 }
 
 }  // namespace
@@ -313,7 +318,7 @@ bool rasterRunsGeneric(const RasterKey& key, bool forceGeneric) {
   if (forceGeneric) return true;
   RasterKey k = key;
   k.perspective = true;  // both variants of a specialised key are in the table
-  return keyBits(kSpecialised[specialisedIndex(k)]) != keyBits(k);
+  return !sameKey(kSpecialised[specialisedIndex(k)], k);
 }
 
 void currentTriangleHook(GLCompatTriangleHook* hook, void** user) {
@@ -322,7 +327,7 @@ void currentTriangleHook(GLCompatTriangleHook* hook, void** user) {
 }
 
 void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex& v1,
-                    const WinVertex& v2, const float* flatColor) {
+                    const WinVertex& v2, const float* flatColor, const float* flatSpec) {
   GLCompatStats& st = *rs.stats;
   const WinVertex* v[3] = {&v0, &v1, &v2};
   // llvmpipe numerics: y is the reference's y-down window coordinate (Raster.h).
@@ -382,10 +387,16 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
 
   // Attribute planes from the unsnapped float positions (SPEC_NOTES 5.2).
   RasterKey key = rs.key;
+  const bool colorSum = (key.fragOps & FragOp::kColorSum) != 0, fog = (key.fragOps & FragOp::kFog) != 0;
+  // Interpolated attributes other than z: then the 1/w divide is needed unless every w is equal.
+  const bool interpolates = key.smooth || key.texUnits || fog;
+  s.fragU = &rs.frag;
+  if (colorSum && !key.smooth && flatSpec)
+    for (int c = 0; c < 3; ++c) s.flatSpec[c] = flatSpec[c];
   if (lp) {
     // The reference's colours are always perspective-corrected (LP_INTERP_PERSPECTIVE); with
     // every 1/w exactly 1 that gives the affine result bit for bit, so only then go affine.
-    key.perspective = (key.smooth || key.texUnits) && !(v0.oow == 1.0f && v1.oow == 1.0f && v2.oow == 1.0f);
+    key.perspective = interpolates && !(v0.oow == 1.0f && v1.oow == 1.0f && v2.oow == 1.0f);
     const WinVertex& a = ccw ? v0 : v1;
     const WinVertex& b = ccw ? v1 : v0;
     const FloatSetup fs(a, b, v2);
@@ -412,6 +423,13 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
         s.tex[u][k] = key.perspective ? fs.plane(a.tex[u][k] * a.oow, b.tex[u][k] * b.oow, v2.tex[u][k] * v2.oow)
                                       : fs.plane(a.tex[u][k], b.tex[u][k], v2.tex[u][k]);
     }
+    if (colorSum && key.smooth)
+      for (int c = 0; c < 3; ++c)
+        s.spec[c] = key.perspective ? fs.plane(a.spec[c] * a.oow, b.spec[c] * b.oow, v2.spec[c] * v2.oow)
+                                    : fs.plane(a.spec[c], b.spec[c], v2.spec[c]);
+    if (fog)
+      s.fog = key.perspective ? fs.plane(a.fogc * a.oow, b.fogc * b.oow, v2.fogc * v2.oow)
+                              : fs.plane(a.fogc, b.fogc, v2.fogc);
     s.texU = &rs.tex;
     shadeOrKeep(rs, s, key);
     return;
@@ -420,7 +438,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
   double det = (px[1] - px[0]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[1] - py[0]);
   if (det == 0.0) det = 1e-30;  // snapped area is non-zero: keep planes finite
   s.z = makePlane(px, py, det, v0.z, v1.z, v2.z);
-  key.perspective = (key.smooth || key.texUnits) && !(v0.oow == v1.oow && v1.oow == v2.oow);
+  key.perspective = interpolates && !(v0.oow == v1.oow && v1.oow == v2.oow);
   if (key.perspective) s.oow = makePlane(px, py, det, v0.oow, v1.oow, v2.oow);
   if (key.smooth) {
     if (key.perspective) {
@@ -444,6 +462,13 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
                         ? makePlane(px, py, det, v0.tex[u][k] * v0.oow, v1.tex[u][k] * v1.oow, v2.tex[u][k] * v2.oow)
                         : makePlane(px, py, det, v0.tex[u][k], v1.tex[u][k], v2.tex[u][k]);
   }
+  if (colorSum && key.smooth)
+    for (int c = 0; c < 3; ++c)
+      s.spec[c] = key.perspective ? makePlane(px, py, det, v0.spec[c] * v0.oow, v1.spec[c] * v1.oow, v2.spec[c] * v2.oow)
+                                  : makePlane(px, py, det, v0.spec[c], v1.spec[c], v2.spec[c]);
+  if (fog)
+    s.fog = key.perspective ? makePlane(px, py, det, v0.fogc * v0.oow, v1.fogc * v1.oow, v2.fogc * v2.oow)
+                            : makePlane(px, py, det, v0.fogc, v1.fogc, v2.fogc);
   s.texU = &rs.tex;
   shadeOrKeep(rs, s, key);
 }

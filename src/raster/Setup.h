@@ -19,11 +19,44 @@ struct Plane {  // a(px, py) = c + dx*px + dy*py, at the centre of pixel (px, py
   float at(int px, int py) const { return c + dx * float(px) + dy * float(py); }
 };
 
+// The values of the fragment stages of RasterKey::fragOps (DESIGN.md "uniforms"): built by
+// validate(), constant for a draw, read through Setup::fragU.
+struct FragmentUniforms {
+  // Fog (§3.10): mode 0 LINEAR, 1 EXP, 2 EXP2. The reference's parameters (Mesa's
+  // STATE_FOG_PARAMS_OPTIMIZED): linear f = c·linScale + linBias, linScale = -1/(end - start)
+  // (1 when end = start), linBias = end·(-linScale); exp 2^-(c·expScale), expScale =
+  // density·log2(e); exp2 2^-((c·exp2Scale)²), exp2Scale = density/sqrt(ln 2). The exact profile
+  // uses start, end, density as the spec writes the formulas.
+  uint8_t fogMode = 0;
+  float fogStart = 0, fogEnd = 1, fogDensity = 1;
+  float linScale = -1, linBias = 1, expScale = 0, exp2Scale = 0;
+  float fogColor[4] = {0, 0, 0, 0};
+  // Alpha test (§4.1.4): the function as a DepthFunc, against the clamped reference; alphaRef8
+  // is round-half-even(alphaRef·255), which the llvmpipe profile compares (SPEC_NOTES 6 below).
+  DepthFunc alphaFunc = DepthFunc::Always;
+  float alphaRef = 0, alphaRef8 = 0;
+  // Stencil (§4.1.5), 8 bits: the reference clamped to [0, 255], the masks cut to 8 bits, the ops
+  // as GLenums.
+  DepthFunc stencilFunc = DepthFunc::Always;
+  uint8_t stencilRef = 0, stencilValueMask = 0xff, stencilWriteMask = 0xff;
+  uint32_t stencilFail = 0, stencilZFail = 0, stencilZPass = 0;
+  // Blending (§4.1.8): factors and equation as GLenums, the constant colour in float and unorm8.
+  uint32_t srcRGB = 0, dstRGB = 0, srcA = 0, dstA = 0, equation = 0;
+  float blendColor[4] = {0, 0, 0, 0};
+  uint8_t blendColor8[4] = {0, 0, 0, 0};
+  // Logic op (§4.1.10) as its GLenum.
+  uint32_t logicOp = 0;
+};
+
 struct Setup {
   int64_t A[3], B[3], C[3];  // E_i(px,py) = A*px + B*py + C >= 0 inside (tie bias folded into C)
   int x0, y0, x1, y1;        // candidate pixels: bounding box ∩ rect, exclusive upper bounds
   Plane z, oow, col[4];      // col is col*oow when perspective
   Plane tex[8][4];           // (s, t, r, q) of the units in key.texUnits, *oow when perspective
+  Plane spec[3];             // secondary colour (FragOp::kColorSum, smooth), *oow when perspective
+  Plane fog;                 // fog coordinate (FragOp::kFog), *oow when perspective
+  float flatSpec[3] = {0, 0, 0};  // the provoking vertex's secondary colour (flat shading)
+  const FragmentUniforms* fragU = nullptr;  // the draw's stage values (RasterState::frag)
   const struct TextureUniforms* texU = nullptr;  // the draw's samplers (RasterState::tex)
   uint8_t texQ1 = 0;         // exact profile: bit u set when q = 1 at all three vertices (no divide)
   float flat[4];
@@ -44,6 +77,10 @@ static_assert(std::is_trivially_copyable_v<Setup>);
 struct LocalStats {
   uint64_t quads = 0, fragments = 0, written = 0, depthTests = 0, perspectiveQuads = 0;
   uint64_t texCoordQuads = 0, lodQuads = 0, mipQuads = 0;
+  // Fragment stages (FragOp): not in GLCompatStats yet (gl_compat.h is not this room's file);
+  // unit tests read them through RasterState::fragCounters.
+  uint64_t blendedFragments = 0, stencilFragments = 0, foggedQuads = 0, alphaTestedQuads = 0;
+  uint64_t samplesPassed = 0;  // fragments past the stencil and depth tests (occlusion queries)
   void addTo(GLCompatStats& out) const {
     out.quadsShaded += quads;
     out.fragmentsShaded += fragments;

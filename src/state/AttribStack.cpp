@@ -19,7 +19,9 @@ constexpr GLenum kEnableCaps[] = {GL_DEPTH_TEST, GL_SCISSOR_TEST, GL_CULL_FACE, 
                                   GL_RESCALE_NORMAL, GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE,
                                   GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE, GL_POINT_SMOOTH, GL_LINE_SMOOTH,
                                   GL_POLYGON_SMOOTH, GL_LIGHTING, GL_COLOR_MATERIAL, GL_LIGHT0, GL_LIGHT1,
-                                  GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7};
+                                  GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7,
+                                  GL_FOG, GL_COLOR_SUM, GL_ALPHA_TEST, GL_STENCIL_TEST, GL_BLEND,
+                                  GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP};
 static_assert(std::size(kEnableCaps) <= std::tuple_size<decltype(AttribSnapshot::enables)>::value);
 
 GLenum* hintSlot(GLState& s, int i) {
@@ -116,8 +118,20 @@ void groupFields(Context& c, GLbitfield mask, AttribSnapshot& snap, Mover mv) {
     mv(s.clearColor, snap.clearColor);
     mv(s.drawBuffer, snap.drawBuffer);
     mv(s.dither, snap.dither);
+    // Alpha test, blending and logic op with their enables (§6.1.14 table 6.17).
+    mv(s.alphaTest, snap.alphaTest);
+    mv(s.alphaFunc, snap.alphaFunc);
+    mv(s.alphaRef, snap.alphaRef);
+    mv(s.blend, snap.blend);
+    mv(s.colorLogicOp, snap.colorLogicOp);
+    mv(s.indexLogicOp, snap.indexLogicOp);
+    mv(s.logicOp, snap.logicOp);
   }
-  if (mask & GL_STENCIL_BUFFER_BIT) mv(s.clearStencil, snap.clearStencil);
+  if (mask & GL_STENCIL_BUFFER_BIT) {
+    mv(s.clearStencil, snap.clearStencil);
+    mv(s.stencil, snap.stencil);  // with STENCIL_TEST
+  }
+  if (mask & GL_FOG_BIT) mv(s.fog, snap.fog);  // with the FOG enable
   if (mask & GL_LINE_BIT) mv(s.lineSmooth, snap.lineSmooth);
   if (mask & GL_POINT_BIT) mv(s.pointSmooth, snap.pointSmooth);
   if (mask & GL_HINT_BIT)

@@ -1,7 +1,7 @@
 // src/state/AttribStack.h — glPushAttrib / glPopAttrib (GL 1.5 §6.1.14, Table 6.x "attribute"
 // column): what one push saves of each attribute group, and the restore of the groups its mask
-// names. Groups of features that do not exist yet (accumulation, evaluators, fog, stencil, line
-// and point sizes, stipples, display-list base) save the parts of their state that exist (e.g.
+// names. Groups of features that do not exist yet (accumulation, evaluators, line and point
+// sizes, stipples, display-list base) save the parts of their state that exist (e.g.
 // the LINE_SMOOTH enable); whoever adds such a feature adds its state here too.
 // The LIGHTi enables are restored by ENABLE_BIT as well as LIGHTING_BIT, as §6.1.14's table
 // says; the reference (Mesa 22.3.6) restores them only with LIGHTING_BIT (probed: a bug).
@@ -45,7 +45,13 @@ struct AttribSnapshot {
   float clearColor[4] = {};
   GLenum drawBuffer = GL_FRONT;
   GLboolean dither = GL_TRUE;
+  GLboolean alphaTest = GL_FALSE, blendEnabled = GL_FALSE, colorLogicOp = GL_FALSE, indexLogicOp = GL_FALSE;
+  GLenum alphaFunc = GL_ALWAYS, logicOp = GL_COPY;
+  float alphaRef = 0;
+  BlendState blend;
   GLint clearStencil = 0;                            // STENCIL_BUFFER_BIT
+  StencilState stencil;
+  FogState fog;                                      // FOG_BIT
   GLboolean lineSmooth = GL_FALSE, pointSmooth = GL_FALSE;  // LINE_BIT, POINT_BIT
   GLenum hints[7] = {};                              // HINT_BIT
   LightingState light;                               // LIGHTING_BIT

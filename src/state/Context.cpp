@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cmath>
 #include <cstring>
 #include <mutex>
 #include <set>
@@ -26,6 +27,70 @@ DepthFunc depthFuncFromGL(GLenum f) {
     default: return DepthFunc::Always;
   }
 }
+
+// The stages after texturing (GL 1.5 §3.9–4.1.10): their key bits and uniforms. A stage whose
+// effect is the identity is left out (stencil without a stencil buffer passes and writes
+// nothing, §4.1.5; logic op COPY; blending ONE, ZERO with FUNC_ADD).
+uint8_t validateFragmentOps(const GLState& st, const Framebuffer& fb, bool colorSum, bool fog,
+                            FragmentUniforms& u) {
+  uint8_t ops = 0;
+  if (colorSum) ops |= FragOp::kColorSum;
+  if (fog) {
+    ops |= FragOp::kFog;
+    const FogState& f = st.fog;
+    u.fogMode = f.mode == GL_LINEAR ? 0 : f.mode == GL_EXP ? 1 : 2;
+    u.fogStart = f.start;
+    u.fogEnd = f.end;
+    u.fogDensity = f.density;
+    // Mesa's STATE_FOG_PARAMS_OPTIMIZED (SPEC_NOTES 2; prog_statevars.c).
+    u.linScale = f.end == f.start ? 1.0f : float(-1.0f / (f.end - f.start));
+    u.linBias = f.end * -u.linScale;
+    u.expScale = float(double(f.density) * 1.4426950408889634);   // log2(e)
+    u.exp2Scale = float(double(f.density) * 1.2011224087864498);  // 1/sqrt(ln 2)
+    for (int c = 0; c < 4; ++c) u.fogColor[c] = f.color[c];
+  }
+  if (st.alphaTest && st.alphaFunc != GL_ALWAYS) {
+    ops |= FragOp::kAlphaTest;
+    u.alphaFunc = depthFuncFromGL(st.alphaFunc);
+    u.alphaRef = st.alphaRef;
+    u.alphaRef8 = std::nearbyint(st.alphaRef * 255.0f);
+  }
+  if (st.stencil.enabled && fb.stencilBits > 0) {
+    ops |= FragOp::kStencil;
+    const StencilState& t = st.stencil;
+    u.stencilFunc = depthFuncFromGL(t.func);
+    u.stencilRef = uint8_t(std::clamp(t.ref, 0, 255));
+    u.stencilValueMask = uint8_t(t.valueMask & 0xffu);
+    u.stencilWriteMask = uint8_t(t.writeMask & 0xffu);
+    u.stencilFail = t.fail;
+    u.stencilZFail = t.zfail;
+    u.stencilZPass = t.zpass;
+  }
+  if (st.colorLogicOp) {
+    if (st.logicOp != GL_COPY) {
+      ops |= FragOp::kLogicOp;
+      u.logicOp = st.logicOp;
+    }
+  } else if (st.blend.enabled) {
+    const BlendState& b = st.blend;
+    const bool identity = b.equation == GL_FUNC_ADD && b.srcRGB == GL_ONE && b.srcA == GL_ONE &&
+                          b.dstRGB == GL_ZERO && b.dstA == GL_ZERO;
+    if (!identity) {
+      ops |= FragOp::kBlend;
+      u.srcRGB = b.srcRGB;
+      u.dstRGB = b.dstRGB;
+      u.srcA = b.srcA;
+      u.dstA = b.dstA;
+      u.equation = b.equation;
+      for (int c = 0; c < 4; ++c) {
+        u.blendColor[c] = b.color[c];
+        u.blendColor8[c] = uint8_t(std::nearbyint(b.color[c] * 255.0f));  // SPEC_NOTES 0
+      }
+    }
+  }
+  return ops;
+}
+
 }  // namespace
 
 Context::Context(int depthBits, int stencilBits, int accumBits, GLenum format)
@@ -122,9 +187,15 @@ void Context::validate() {
     vs.light = buildLighting(st.light, llvmpipe);
     vs.needEye |= vs.light.needEye;
     vs.needNormal = true;
-    if (vs.light.separateSpecular)
-      reportMissingOnce("GL_SEPARATE_SPECULAR_COLOR colour sum after texturing");
   }
+  // Colour sum (GL 1.5 §3.9): always applied when lighting is on (the secondary colour is the
+  // separate specular colour, or zero: then the sum changes nothing and is skipped), else when
+  // COLOR_SUM is enabled.
+  vs.colorSum = vs.lighting ? vs.light.separateSpecular : st.colorSum != GL_FALSE;
+  // Fog (§3.10).
+  vs.fog = st.fog.enabled != GL_FALSE;
+  vs.fogFromDepth = st.fog.coordSrc != GL_FOG_COORD;
+  key.fragOps = validateFragmentOps(st, fb, vs.colorSum, vs.fog, rasterState.frag);
   if (vs.needNormal) vs.normalTransform = buildNormalTransform(vs.modelview, st.normalize, st.rescaleNormal);
   rs.key = key;
   rs.fb = &fb;
@@ -196,6 +267,8 @@ void Context::flushBatch() {
     pending.pos.insert(pending.pos.end(), batch.pos.begin(), batch.pos.end());
     pending.color.insert(pending.color.end(), batch.color.begin(), batch.color.end());
     pending.tex.insert(pending.tex.end(), batch.tex.begin(), batch.tex.end());
+    pending.secondary.insert(pending.secondary.end(), batch.secondary.begin(), batch.secondary.end());
+    pending.fogCoord.insert(pending.fogCoord.end(), batch.fogCoord.begin(), batch.fogCoord.end());
     return;
   }
   flushVertices();
@@ -211,6 +284,9 @@ void Context::draw(const VertexBatch& b) {
   if (st.polygonMode[0] != GL_FILL || st.polygonMode[1] != GL_FILL)
     reportMissingOnce("glPolygonMode LINE/POINT rasterization (drawn filled)");
   validate();
+  // Current values the batch did not record per vertex (VertexBatch::secondary, fogCoord).
+  vertexState.secondary = st.current.secondaryColor;
+  vertexState.fogCoord = st.current.fogCoord;
   currentTriangleHook(&rasterState.hook, &rasterState.hookUser);
   if (rasterRunsGeneric(rasterState.key, rasterState.forceGeneric)) ++stats.genericPathDraws;
   if (rasterState.key.llvmpipeNumerics) ++stats.llvmpipeDraws;

@@ -33,6 +33,7 @@ enum DirtyBits : uint32_t {
   kDirtyBuffer = 1u << 3,     // framebuffer bound or resized
   kDirtyTexture = 1u << 4,    // texture objects, images, parameters, bindings (TextureState.h)
   kDirtyLighting = 1u << 5,   // lights, light model, materials, colour material (LightingState.h)
+  kDirtyFog = 1u << 6,        // fog, colour sum (FogState)
   kDirtyAll = 0xffffffffu,
 };
 
@@ -55,6 +56,33 @@ struct CurrentValues {  // GL 1.5 §2.7, table 6.5
                                      {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}};
   float normal[3] = {0, 0, 1};
   GLboolean edgeFlag = GL_TRUE;
+  Vec4 secondaryColor{0, 0, 0, 1};  // GL 1.4 §2.7: (0, 0, 0, 1) initially; alpha is not settable
+  float fogCoord = 0.0f;
+};
+
+struct FogState {  // GL 1.5 §3.10, table 6.16
+  GLboolean enabled = GL_FALSE;
+  GLenum mode = GL_EXP;
+  float density = 1.0f, start = 0.0f, end = 1.0f;
+  float color[4] = {0, 0, 0, 0};  // clamped to [0, 1] when specified
+  GLenum coordSrc = GL_FRAGMENT_DEPTH;
+  float index = 0.0f;  // FOG_INDEX: colour-index state, kept for queries only
+};
+
+struct StencilState {  // GL 1.5 §4.1.5, table 6.17
+  GLboolean enabled = GL_FALSE;
+  GLenum func = GL_ALWAYS;
+  GLint ref = 0;
+  // The reference's initial masks are 0xff, not all ones (probed: both read back 255).
+  GLuint valueMask = 0xffu, writeMask = 0xffu;
+  GLenum fail = GL_KEEP, zfail = GL_KEEP, zpass = GL_KEEP;
+};
+
+struct BlendState {  // GL 1.5 §4.1.8, table 6.17
+  GLboolean enabled = GL_FALSE;
+  GLenum srcRGB = GL_ONE, dstRGB = GL_ZERO, srcA = GL_ONE, dstA = GL_ZERO;
+  GLenum equation = GL_FUNC_ADD;  // one equation for RGB and alpha in GL 1.5
+  float color[4] = {0, 0, 0, 0};  // BLEND_COLOR, clamped to [0, 1] when specified
 };
 
 struct GLState {
@@ -95,6 +123,13 @@ struct GLState {
             polygonSmooth = GL_FALSE;
   float sampleCoverageValue = 1.0f;
   GLboolean sampleCoverageInvert = GL_FALSE;
+  GLboolean alphaTest = GL_FALSE;  // §4.1.4
+  GLenum alphaFunc = GL_ALWAYS;
+  float alphaRef = 0.0f;           // clamped to [0, 1] when specified
+  StencilState stencil;
+  BlendState blend;
+  GLboolean colorLogicOp = GL_FALSE, indexLogicOp = GL_FALSE;  // §4.1.10
+  GLenum logicOp = GL_COPY;
   GLboolean dither = GL_TRUE;  // state only: Mesa's software paths never dither (SPEC_NOTES 6)
   float clearColor[4] = {0, 0, 0, 0};
   double clearDepth = 1.0;
@@ -113,6 +148,10 @@ struct GLState {
          hintTextureCompression = GL_DONT_CARE;
 
   CurrentValues current;
+
+  // Colour sum (§3.9) and fog (§3.10)
+  GLboolean colorSum = GL_FALSE;
+  FogState fog;
 
   // Lighting (Tables 6.10–6.12): state/LightingState.h
   LightingState light;

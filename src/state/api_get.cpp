@@ -138,6 +138,41 @@ bool query(Context& c, GLenum pname, GetValue& out) {
       return true;
     }
     case GL_EDGE_FLAG: out.set(B, {double(s.current.edgeFlag)}); return true;
+    case GL_CURRENT_SECONDARY_COLOR: {
+      const Vec4& c = s.current.secondaryColor;
+      out.set(N, {c.r, c.g, c.b, c.a});
+      return true;
+    }
+    case GL_CURRENT_FOG_COORD: out.set(F, {s.current.fogCoord}); return true;
+    // Fog (table 6.16; state in GLState.h FogState)
+    case GL_FOG_MODE: out.set(I, {double(s.fog.mode)}); return true;
+    case GL_FOG_DENSITY: out.set(F, {s.fog.density}); return true;
+    case GL_FOG_START: out.set(F, {s.fog.start}); return true;
+    case GL_FOG_END: out.set(F, {s.fog.end}); return true;
+    case GL_FOG_INDEX: out.set(F, {s.fog.index}); return true;
+    case GL_FOG_COLOR: out.set(N, {s.fog.color[0], s.fog.color[1], s.fog.color[2], s.fog.color[3]}); return true;
+    case GL_FOG_COORD_SRC: out.set(I, {double(s.fog.coordSrc)}); return true;
+    // Per-fragment operations (table 6.17)
+    case GL_ALPHA_TEST_FUNC: out.set(I, {double(s.alphaFunc)}); return true;
+    case GL_ALPHA_TEST_REF: out.set(N, {s.alphaRef}); return true;
+    case GL_STENCIL_FUNC: out.set(I, {double(s.stencil.func)}); return true;
+    // The masks read back as stored, as signed integers (~0 reads -1); the reference clamps
+    // to [0, 2^s - 1] (s = STENCIL_BITS) (§4.1.5; Mesa _mesa_get_stencil_ref).
+    case GL_STENCIL_VALUE_MASK: out.set(I, {double(GLint(s.stencil.valueMask))}); return true;
+    case GL_STENCIL_WRITEMASK: out.set(I, {double(GLint(s.stencil.writeMask))}); return true;
+    case GL_STENCIL_REF:
+      out.set(I, {double(std::clamp(s.stencil.ref, 0, (1 << c.fb.stencilBits) - 1))});
+      return true;
+    case GL_STENCIL_FAIL: out.set(I, {double(s.stencil.fail)}); return true;
+    case GL_STENCIL_PASS_DEPTH_FAIL: out.set(I, {double(s.stencil.zfail)}); return true;
+    case GL_STENCIL_PASS_DEPTH_PASS: out.set(I, {double(s.stencil.zpass)}); return true;
+    case GL_BLEND_SRC: case GL_BLEND_SRC_RGB: out.set(I, {double(s.blend.srcRGB)}); return true;
+    case GL_BLEND_DST: case GL_BLEND_DST_RGB: out.set(I, {double(s.blend.dstRGB)}); return true;
+    case GL_BLEND_SRC_ALPHA: out.set(I, {double(s.blend.srcA)}); return true;
+    case GL_BLEND_DST_ALPHA: out.set(I, {double(s.blend.dstA)}); return true;
+    case GL_BLEND_EQUATION: out.set(I, {double(s.blend.equation)}); return true;
+    case GL_BLEND_COLOR: out.set(N, {s.blend.color[0], s.blend.color[1], s.blend.color[2], s.blend.color[3]}); return true;
+    case GL_LOGIC_OP_MODE: out.set(I, {double(s.logicOp)}); return true;
     // Lighting (Table 6.10; state/LightingState.h)
     case GL_LIGHT_MODEL_AMBIENT: {
       const Vec4& a = s.light.modelAmbient;

@@ -1,6 +1,7 @@
 // src/state/api_state.cpp — enables and the simple state setters: viewport and depth range
 // (§2.11.1), clip planes (§2.12), culling and polygon state (§3.5), shade model (§2.14.7),
-// scissor/depth/colour-mask/clear values (§4.1–4.2), hints (§5.6), pixel store (§3.6.1).
+// scissor/depth/colour-mask/clear values (§4.1–4.2), hints (§5.6), pixel store (§3.6.1). The
+// fragment-operation setters: api_fragment_ops.cpp; fog: api_fog.cpp.
 #include <algorithm>
 #include <cmath>
 
@@ -31,6 +32,13 @@ GLboolean* capabilityFlag(Context& c, GLenum cap, uint32_t* dirty) {
     case GL_POLYGON_SMOOTH: return &s.polygonSmooth;
     case GL_LIGHTING: *dirty = kDirtyLighting; return &s.light.lighting;
     case GL_COLOR_MATERIAL: *dirty = kDirtyLighting; return &s.light.colorMaterial;
+    case GL_FOG: *dirty = kDirtyFog; return &s.fog.enabled;
+    case GL_COLOR_SUM: *dirty = kDirtyFog; return &s.colorSum;
+    case GL_ALPHA_TEST: return &s.alphaTest;
+    case GL_STENCIL_TEST: return &s.stencil.enabled;
+    case GL_BLEND: return &s.blend.enabled;
+    case GL_COLOR_LOGIC_OP: return &s.colorLogicOp;
+    case GL_INDEX_LOGIC_OP: return &s.indexLogicOp;  // colour-index state: no effect in RGBA
     default: break;
   }
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) {
@@ -55,19 +63,12 @@ int textureTargetBit(GLenum cap) {
 // one reports it (GL_INVALID_OPERATION + one line on stderr) instead of GL_INVALID_ENUM.
 const char* missingCapabilityName(GLenum cap) {
   switch (cap) {
-    case GL_FOG: return "GL_FOG";
-    case GL_ALPHA_TEST: return "GL_ALPHA_TEST";
-    case GL_STENCIL_TEST: return "GL_STENCIL_TEST";
-    case GL_BLEND: return "GL_BLEND";
-    case GL_COLOR_LOGIC_OP: return "GL_COLOR_LOGIC_OP";
-    case GL_INDEX_LOGIC_OP: return "GL_INDEX_LOGIC_OP";
     case GL_POLYGON_OFFSET_FILL: return "GL_POLYGON_OFFSET_FILL";
     case GL_POLYGON_OFFSET_LINE: return "GL_POLYGON_OFFSET_LINE";
     case GL_POLYGON_OFFSET_POINT: return "GL_POLYGON_OFFSET_POINT";
     case GL_POLYGON_STIPPLE: return "GL_POLYGON_STIPPLE";
     case GL_LINE_STIPPLE: return "GL_LINE_STIPPLE";
     case GL_AUTO_NORMAL: return "GL_AUTO_NORMAL";
-    case GL_COLOR_SUM: return "GL_COLOR_SUM";
     case GL_COLOR_TABLE: return "GL_COLOR_TABLE";
     case GL_CONVOLUTION_1D: return "GL_CONVOLUTION_1D";
     case GL_CONVOLUTION_2D: return "GL_CONVOLUTION_2D";

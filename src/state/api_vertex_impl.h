@@ -17,6 +17,12 @@ inline void vertex4f(float x, float y, float z, float w) {
     b.normal.push_back(Vec3f{n[0], n[1], n[2]});
   }
   if (!b.materials.empty()) b.materialOf.push_back(uint16_t(b.materials.size() / 2 - 1));
+  // The secondary colour and the fog coordinate per vertex only when a stage reads them (colour
+  // sum with lighting off, §3.9; fog from FOG_COORD, §3.10). Neither can change inside
+  // glBegin/glEnd, nor between the merged GL_QUADS batches (a change flushes them first).
+  const GLState& s = ctx->st;
+  if (s.colorSum && !s.light.lighting) b.secondary.push_back(s.current.secondaryColor);
+  if (s.fog.enabled && s.fog.coordSrc == GL_FOG_COORD) b.fogCoord.push_back(s.current.fogCoord);
 }
 inline void color4f(float r, float g, float b, float a) {
   if (Context* ctx = Context::current()) {

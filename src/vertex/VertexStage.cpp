@@ -19,6 +19,8 @@ struct ClipVertex {
   float dist[kMaxPlanes];
   float color[4];
   float back[4];           // the back colour (VertexState::light.twoSide only)
+  float spec[3], backSpec[3];  // secondary colours (VertexState::colorSum only; back: twoSide)
+  float fogc;              // fog coordinate (VertexState::fog only)
   Vec4 tex[kMaxTexUnits];  // units of VertexState::texUnits only
   bool generated;  // made by the clipper (VertexState::llvmpipeArithmetic); no initialiser:
                    // the clipper's vertex arrays stay trivially constructed
@@ -112,13 +114,30 @@ struct Assembler {
         ++rs.stats->eyeNormalVertices;
       }
       if (vs.lighting) {
-        // Lit colours, clamped (§2.14.6), replace the vertex colour (§2.14).
-        lightVertex(lit, eye, normal, b.color[i], cv.color, cv.back, &rs.stats->lightTerms);
+        // Lit colours, clamped (§2.14.6), replace the vertex colour (§2.14); with the colour sum
+        // on, the specular part goes to the secondary colour (§3.9).
+        lightVertex(lit, eye, normal, b.color[i], cv.color, cv.back, &rs.stats->lightTerms,
+                    vs.colorSum ? cv.spec : nullptr, vs.colorSum ? cv.backSpec : nullptr);
         ++rs.stats->litVertices;
         if (lit.fast) ++rs.stats->litFastVertices;
       } else {
         // Colours are clamped to [0,1] per vertex (GL 1.5 §2.14.6, lighting off).
         for (int c = 0; c < 4; ++c) cv.color[c] = clamp01(b.color[i][c]);
+        if (vs.colorSum) {
+          const Vec4& sc = i < b.secondary.size() ? b.secondary[i] : vs.secondary;
+          for (int c = 0; c < 3; ++c) cv.spec[c] = clamp01(sc[c]);
+        }
+      }
+      if (vs.fog) {
+        // FRAGMENT_DEPTH: |z_eye| (Mesa's default plane distance, SPEC_NOTES 2), else the
+        // current fog coordinate as given.
+        if (vs.fogFromDepth) {
+          const Mat4& mv = vs.modelview;
+          const Vec4& p = b.pos[i];
+          cv.fogc = std::fabs(mv[0][2] * p.x + mv[1][2] * p.y + mv[2][2] * p.z + mv[3][2] * p.w);
+        } else {
+          cv.fogc = i < b.fogCoord.size() ? b.fogCoord[i] : vs.fogCoord;
+        }
       }
       // Texgen first, then the unit's texture matrix (§2.10.2, SPEC_NOTES 1).
       for (unsigned m = vs.texUnits; m; m &= m - 1) {
@@ -154,6 +173,9 @@ struct Assembler {
     }
     w.oow = oow;
     for (int k = 0; k < 4; ++k) w.color[k] = c.color[k];
+    if (vs.colorSum)
+      for (int k = 0; k < 3; ++k) w.spec[k] = c.spec[k];
+    if (vs.fog) w.fogc = c.fogc;
     for (unsigned m = vs.texUnits; m; m &= m - 1) {
       const int u = __builtin_ctz(m);
       w.tex[u][0] = c.tex[u].x;
@@ -182,8 +204,10 @@ struct Assembler {
     if (area == 0) return false;
     return (area > 0) != rs.frontIsCCW;
   }
-  static void useBack(WinVertex& w, const ClipVertex& c) {
+  void useBack(WinVertex& w, const ClipVertex& c) const {
     for (int k = 0; k < 4; ++k) w.color[k] = c.back[k];
+    if (vs.colorSum)
+      for (int k = 0; k < 3; ++k) w.spec[k] = c.backSpec[k];
   }
 
   // One triangle of the batch; prov is the provoking vertex (flat shading, §2.13.7).
@@ -196,6 +220,7 @@ struct Assembler {
       return;
     }
     const float* flat = verts[prov].color;
+    const float* flatSpec = verts[prov].spec;
     const bool twoSide = vs.lighting && vs.light.twoSide;
     if ((m0 | m1 | m2) == 0) {
       WinVertex a = toWindow(verts[i0]), b = toWindow(verts[i1]), c = toWindow(verts[i2]);
@@ -204,13 +229,15 @@ struct Assembler {
         useBack(b, verts[i1]);
         useBack(c, verts[i2]);
         flat = verts[prov].back;
+        flatSpec = verts[prov].backSpec;
       }
-      rasterTriangle(rs, a, b, c, flat);
+      rasterTriangle(rs, a, b, c, flat, flatSpec);
       return;
     }
     if (m0 & m1 & m2) return;  // wholly outside one plane
     ++rs.stats->trianglesClipped;
-    clipAndDraw(verts[i0], verts[i1], verts[i2], m0 | m1 | m2, flat, twoSide ? verts[prov].back : nullptr);
+    clipAndDraw(verts[i0], verts[i1], verts[i2], m0 | m1 | m2, flat, twoSide ? verts[prov].back : nullptr, flatSpec,
+                verts[prov].backSpec);
   }
 
   // Sutherland–Hodgman, one plane at a time in the reference's order. A new vertex lies at
@@ -218,7 +245,7 @@ struct Assembler {
   // lerped linearly in clip space with that t (SPEC_NOTES 5.7).
   // flatBack: the provoking vertex's back colour when two-sided lighting is on, else null.
   void clipAndDraw(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, uint32_t planes,
-                   const float* flat, const float* flatBack) {
+                   const float* flat, const float* flatBack, const float* flatSpec, const float* flatBackSpec) {
     ClipVertex bufA[kMaxPolyVerts], bufB[kMaxPolyVerts];
     ClipVertex* in = bufA;
     ClipVertex* out = bufB;
@@ -253,9 +280,9 @@ struct Assembler {
         useBack(t0, in[i - 1]);
         useBack(t1, in[i]);
         useBack(t2, in[0]);
-        rasterTriangle(rs, t0, t1, t2, flatBack);
+        rasterTriangle(rs, t0, t1, t2, flatBack, flatBackSpec);
       } else {
-        rasterTriangle(rs, w[i - 1], w[i], w[0], flat);
+        rasterTriangle(rs, w[i - 1], w[i], w[0], flat, flatSpec);
       }
     }
   }
@@ -267,6 +294,12 @@ struct Assembler {
     for (int k = 0; k < 4; ++k) dst.color[k] = out.color[k] + t * (in.color[k] - out.color[k]);
     if (vs.lighting && vs.light.twoSide)
       for (int k = 0; k < 4; ++k) dst.back[k] = out.back[k] + t * (in.back[k] - out.back[k]);
+    if (vs.colorSum) {
+      for (int k = 0; k < 3; ++k) dst.spec[k] = out.spec[k] + t * (in.spec[k] - out.spec[k]);
+      if (vs.lighting && vs.light.twoSide)
+        for (int k = 0; k < 3; ++k) dst.backSpec[k] = out.backSpec[k] + t * (in.backSpec[k] - out.backSpec[k]);
+    }
+    if (vs.fog) dst.fogc = out.fogc + t * (in.fogc - out.fogc);
     for (unsigned m = vs.texUnits; m; m &= m - 1) {
       const int u = __builtin_ctz(m);
       const Vec4 &a = out.tex[u], &b = in.tex[u];

@@ -39,8 +39,15 @@ struct VertexBatch {
   // (v0, v1, v3), (v1, v2, v3) before its draw module (probed: the v1–v3 split even unclipped,
   // while DrawArrays and immediate mode split along v0–v2; other modes are unaffected).
   bool indexed = false;
+  // The current secondary colour and fog coordinate at each glVertex, recorded only when the
+  // colour sum (lighting off) or FOG_COORD fog reads them (api_vertex_impl.h); a vertex without
+  // one takes VertexState::secondary / fogCoord.
+  std::vector<Vec4> secondary;
+  std::vector<float> fogCoord;
   void clear() {
     indexed = false;
+    secondary.clear();
+    fogCoord.clear();
     pos.clear();
     color.clear();
     tex.clear();
@@ -86,6 +93,16 @@ struct VertexState {
   // Context::draw for the one draw that needs them, else null.
   const LightingSetup* materialSetups = nullptr;
   const uint16_t* materialOf = nullptr;
+  // Colour sum (GL 1.5 §3.9): the vertices carry a secondary colour (RasterKey::colorSum) — the
+  // separate specular colour when lit, else the current secondary colour (a vertex the batch
+  // recorded none for takes `secondary`, the current value when the draw was validated).
+  bool colorSum = false;
+  Vec4 secondary{0, 0, 0, 1};
+  // Fog (§3.10): the vertices carry a fog coordinate (RasterKey::fog): |z_eye| (FRAGMENT_DEPTH,
+  // Mesa's plane distance, SPEC_NOTES 2) or the current fog coordinate (FOG_COORD; `fogCoord`
+  // for a vertex the batch recorded none for).
+  bool fog = false, fogFromDepth = true;
+  float fogCoord = 0.0f;
 };
 
 void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch);
