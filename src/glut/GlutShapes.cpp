@@ -319,7 +319,17 @@ constexpr float kTetraN[] = {-1, 0, 0, 0.333333333333f, -0.942809041582f, 0,
                              0.333333333333f, 0.471404520791f, 0.816496580928f};
 constexpr uint8_t kTetraVi[] = {1, 3, 2, 0, 2, 3, 0, 3, 1, 0, 1, 2};
 
+constexpr float kS2 = 0.707106781187f, kQ = 0.353553390594f;
+constexpr float kRhombicV[] = {0, 0, 1, kS2, 0, 0.5f, 0, kS2, 0.5f, -kS2, 0, 0.5f, 0, -kS2, 0.5f,
+                               kS2, kS2, 0, -kS2, kS2, 0, -kS2, -kS2, 0, kS2, -kS2, 0,
+                               kS2, 0, -0.5f, 0, kS2, -0.5f, -kS2, 0, -0.5f, 0, -kS2, -0.5f, 0, 0, -1};
+constexpr float kRhombicN[] = {kQ, kQ, 0.5f, -kQ, kQ, 0.5f, -kQ, -kQ, 0.5f, kQ, -kQ, 0.5f, 0, 1, 0, -1, 0, 0,
+                               0, -1, 0, 1, 0, 0, kQ, kQ, -0.5f, -kQ, kQ, -0.5f, -kQ, -kQ, -0.5f, kQ, -kQ, -0.5f};
+constexpr uint8_t kRhombicVi[] = {0, 1, 5, 2, 0, 2, 6, 3, 0, 3, 7, 4, 0, 4, 8, 1, 5, 10, 6, 2, 6, 11, 7, 3,
+                                  7, 12, 8, 4, 8, 9, 5, 1, 5, 9, 13, 10, 6, 10, 13, 11, 7, 11, 13, 12, 8, 12, 13, 9};
+
 constexpr Polyhedron kCube{6, 4, kCubeV, kCubeVi, kCubeN};
+constexpr Polyhedron kRhombicDodecahedron{12, 4, kRhombicV, kRhombicVi, kRhombicN};
 constexpr Polyhedron kDodecahedron{12, 5, kDodecaV, kDodecaVi, kDodecaN};
 constexpr Polyhedron kIcosahedron{20, 3, kIcosaV, kIcosaVi, kIcosaN};
 constexpr Polyhedron kOctahedron{8, 3, kOctaV, kOctaVi, kOctaN};
@@ -380,8 +390,7 @@ FGAPI void FGAPIENTRY glutSolidSierpinskiSponge(int levels, double offset[3], do
 FGAPI void FGAPIENTRY glutWireSierpinskiSponge(int levels, double offset[3], double scale) {
   if (offset) sponge(levels, offset, float(scale), true);
 }
-// Not implemented: the rhombic dodecahedron (rare in demo code).
-FGAPI void FGAPIENTRY glutSolidRhombicDodecahedron(void) { warning("glutSolidRhombicDodecahedron is not implemented"); }
-FGAPI void FGAPIENTRY glutWireRhombicDodecahedron(void) { warning("glutWireRhombicDodecahedron is not implemented"); }
+FGAPI void FGAPIENTRY glutSolidRhombicDodecahedron(void) { polyhedron(kRhombicDodecahedron, 1.0f, false); }
+FGAPI void FGAPIENTRY glutWireRhombicDodecahedron(void) { polyhedron(kRhombicDodecahedron, 1.0f, true); }
 
 }  // extern "C"

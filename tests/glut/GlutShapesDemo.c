@@ -1,6 +1,6 @@
 /* tests/glut/GlutShapesDemo.c — every glutSolid* shape, lit, in a 4×3 grid (teapot, sphere,
  * cone, torus, cube, dodecahedron, octahedron, tetrahedron, icosahedron, cylinder, sierpinski
- * sponge), for ctest glut_dual_shapes: rendered headless by gl_compat and by the GLUT built
+ * sponge, rhombic dodecahedron), for ctest glut_dual_shapes: rendered headless by gl_compat and by the GLUT built
  * against Debian's OSMesa, the frames must agree. The teapot's front faces wind clockwise, so it
  * is drawn with glFrontFace(GL_CW) and back-face culling, as GLUT programs do. */
 #include <GL/freeglut.h>
@@ -43,6 +43,7 @@ static void display(void) {
   cell(8); glutSolidIcosahedron();
   cell(9); glutSolidCylinder(0.7, 1.4, 12, 3);
   cell(10); glutSolidSierpinskiSponge(2, offset, 1.0);
+  cell(11); glutSolidRhombicDodecahedron();
   glutSwapBuffers();
 }
 
