@@ -9,6 +9,8 @@
 include(${PROJECT_SOURCE_DIR}/cmake/DualBuild.cmake)
 
 gl_compat_dual_program(bench SOURCES BenchMain.cpp Scenes.cpp SceneDesc.cpp)
+# 100k triangles from immediate mode, a display list and a buffer object (ListBench.cpp; run by hand).
+gl_compat_dual_program(list_bench SOURCES ListBench.cpp)
 
 # bench_truth: the ground truth of each scene (SceneDesc.cpp evaluated in double, no GL at all)
 # and the error metrics of rendered images against it; reads and writes images with OpenImageIO.
