@@ -649,6 +649,9 @@ TEST_F(ErrorRules, NotYetImplementedFunctionsRecordInvalidOperation) {
       {"glFogf", [] { glFogf(GL_FOG_DENSITY, 0.5f); }},
       {"glAccum", [] { glAccum(GL_LOAD, 1.0f); }},
       {"glNewList", [] { glNewList(1, GL_COMPILE); }},
+      {"glBitmap", [] { glBitmap(0, 0, 0, 0, 1, 1, nullptr); }},
+      {"glPolygonStipple", [] { const GLubyte m[128] = {}; glPolygonStipple(m); }},
+      {"glSelectBuffer", [] { GLuint b[4]; glSelectBuffer(4, b); }},
   };
   int tried = 0;
   for (const Stub& s : stubs) {
