@@ -39,6 +39,10 @@ struct RasterState {
   // field for (Setup.h LocalStats), for tests: summed when a triangle is shaded at once (one
   // raster thread); triangles kept by the binner are not counted here.
   mutable LocalStats totals;
+  // An occlusion query is active (GL 1.5 §4.1.7): every triangle of the draw is shaded at once
+  // through a core that counts LocalStats::samplesPassed into `totals` (no binning, no fused
+  // core), so the count is exact whatever the thread count.
+  bool countSamples = false;
   GLCompatTriangleHook hook = nullptr;
   void* hookUser = nullptr;
   // Set when the context rasterizes with more than one thread (GL_COMPAT_THREADS): triangles

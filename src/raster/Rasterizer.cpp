@@ -34,6 +34,7 @@
 
 #include "raster/FragmentPipeline.h"
 #include "raster/FusedCores.h"
+#include "raster/SimdLevel.h"
 #include "raster/Lanes.h"
 #include "raster/Numeric.h"
 #include "raster/Setup.h"
@@ -122,13 +123,9 @@ __attribute__((target("fma"), flatten)) void coreGenericFma(const Setup& s, Fram
                                                             const RasterKey& k, LocalStats& st) {
   rasterCore(DynamicKey{k}, s, fb, st);
 }
-bool cpuHasFma() {
-  static const bool has = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("fma") != 0;
-  }();
-  return has;
-}
+// The FMA instances are chosen per triangle: a GL_COMPAT_SIMD cap (raster/SimdLevel.h) applies to
+// contexts and draws from then on.
+bool cpuHasFma() { return simdAllows(SimdLevel::Fma); }
 #endif
 
 // The keys worth a specialisation: smooth/flat × perspective/affine × depth off/LESS/LEQUAL,
@@ -278,9 +275,9 @@ bool colourIsOow(const RasterKey& key, const Setup& s) {
 void shadeOrKeep(const RasterState& rs, const Setup& s, const RasterKey& key) {
   CoreFn core = nullptr;
   // The common textured keys: the fused core (FusedBlock.h; same pixels, fewer operations).
-  if (!rs.forceGeneric && key.texUnits == 1) core = fused::selectFusedCore(key, rs.tex);
+  if (!rs.forceGeneric && !rs.countSamples && key.texUnits == 1) core = fused::selectFusedCore(key, rs.tex);
   if (!core) core = selectCore(key, rs.forceGeneric);
-  if (rs.binner) {
+  if (rs.binner && !rs.countSamples) {
     rs.binner->add(s, key, core, *rs.fb, *rs.stats);
     return;
   }

@@ -213,6 +213,7 @@ void Context::validate() {
   rs.cullBack = st.cullFaceEnabled && (st.cullFace == GL_BACK || st.cullFace == GL_FRONT_AND_BACK);
   rs.frontIsCCW = st.frontFace == GL_CCW;
   rs.forceGeneric = forceGeneric;
+  rs.countSamples = st.activeQuery != 0;
   rs.stats = &stats;
   dirty = 0;
 }

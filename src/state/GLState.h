@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 
 #include <array>
+#include <map>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -158,6 +159,17 @@ struct GLState {
 
   // Texture objects, units and bindings (Tables 6.19–6.21): state/TextureState.h
   TextureState tex;
+
+  // Occlusion queries (GL 1.5 §4.1.7): objects by name (result, whether it is available) and
+  // the active one, whose count starts at activeStart (RasterState::totals.samplesPassed).
+  struct QueryObject {
+    GLuint result = 0;
+    bool everBegun = false;
+  };
+  std::map<GLuint, QueryObject> queries;  // generated names; everBegun once a query ran
+  GLuint queryMaxName = 0;
+  GLuint activeQuery = 0;
+  uint64_t activeStart = 0;
 
   // glPushAttrib's server attribute stack (§6.1.14): state/AttribStack.h. shared_ptr so that
   // this header needs only the declaration.

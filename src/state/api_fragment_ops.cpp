@@ -1,7 +1,10 @@
 // src/state/api_fragment_ops.cpp — the per-fragment operation setters of GL 1.5 §4.1: alpha test
 // (§4.1.4), stencil test (§4.1.5), blending (§4.1.8, glBlendFuncSeparate 1.4, glBlendColor and
-// glBlendEquation of the imaging subset, in core since 1.4) and logic op (§4.1.10). Each one
-// checks, records, marks kDirtyFragment; the EXT aliases come from tools/gen_dispatch.py.
+// glBlendEquation of the imaging subset, in core since 1.4), logic op (§4.1.10) and occlusion
+// queries (§4.1.7). Each one checks, records, marks kDirtyFragment; the EXT/ARB aliases come
+// from tools/gen_dispatch.py.
+#include <algorithm>
+
 #include "state/Context.h"
 
 using namespace gl_compat;
@@ -123,6 +126,108 @@ GLAPI void GLAPIENTRY glLogicOp(GLenum opcode) {
   if (opcode < GL_CLEAR || opcode > GL_SET) return ctx->recordError(GL_INVALID_ENUM);
   ctx->st.logicOp = opcode;
   ctx->markDirty(kDirtyFragment);
+}
+
+}  // extern "C"
+
+// --- occlusion queries (GL 1.5 §4.1.7): SAMPLES_PASSED counts the fragments that pass the
+// stencil and depth tests between glBeginQuery and glEndQuery (RasterState::countSamples).
+extern "C" {
+
+GLAPI void GLAPIENTRY glGenQueries(GLsizei n, GLuint* ids) {
+  GLC_CONTEXT_OR_RETURN();
+  GLC_OUTSIDE_BEGIN_END();
+  if (n < 0) return ctx->recordError(GL_INVALID_VALUE);
+  if (!ids) return;
+  GLState& s = ctx->st;
+  for (GLsizei i = 0; i < n; ++i) {
+    ids[i] = ++s.queryMaxName;
+    s.queries[ids[i]] = GLState::QueryObject{};
+  }
+}
+
+GLAPI void GLAPIENTRY glDeleteQueries(GLsizei n, const GLuint* ids) {
+  GLC_CONTEXT_OR_RETURN();
+  GLC_OUTSIDE_BEGIN_END();
+  if (n < 0) return ctx->recordError(GL_INVALID_VALUE);
+  if (!ids) return;
+  GLState& s = ctx->st;
+  for (GLsizei i = 0; i < n; ++i) {
+    if (ids[i] == s.activeQuery && ids[i] != 0) {  // deleting the active query ends it
+      s.activeQuery = 0;
+      ctx->markDirty(kDirtyFragment);
+    }
+    s.queries.erase(ids[i]);
+  }
+}
+
+GLAPI GLboolean GLAPIENTRY glIsQuery(GLuint id) {
+  GLC_CONTEXT_OR_RETURN(GL_FALSE);
+  GLC_OUTSIDE_BEGIN_END(GL_FALSE);
+  auto it = ctx->st.queries.find(id);
+  return it != ctx->st.queries.end() && it->second.everBegun ? GL_TRUE : GL_FALSE;
+}
+
+GLAPI void GLAPIENTRY glBeginQuery(GLenum target, GLuint id) {
+  GLC_CONTEXT_OR_RETURN();
+  GLC_OUTSIDE_BEGIN_END();
+  if (target != GL_SAMPLES_PASSED) return ctx->recordError(GL_INVALID_ENUM);
+  GLState& s = ctx->st;
+  if (id == 0 || s.activeQuery != 0) return ctx->recordError(GL_INVALID_OPERATION);
+  s.queries[id].everBegun = true;  // a name not from glGenQueries is taken, as GL 1.5 allows
+  s.queryMaxName = std::max(s.queryMaxName, id);
+  s.activeQuery = id;
+  s.activeStart = ctx->rasterState.totals.samplesPassed;
+  ctx->markDirty(kDirtyFragment);
+}
+
+GLAPI void GLAPIENTRY glEndQuery(GLenum target) {
+  GLC_CONTEXT_OR_RETURN();
+  GLC_OUTSIDE_BEGIN_END();
+  if (target != GL_SAMPLES_PASSED) return ctx->recordError(GL_INVALID_ENUM);
+  GLState& s = ctx->st;
+  if (s.activeQuery == 0) return ctx->recordError(GL_INVALID_OPERATION);
+  const uint64_t n = ctx->rasterState.totals.samplesPassed - s.activeStart;
+  s.queries[s.activeQuery].result = GLuint(std::min<uint64_t>(n, 0xffffffffu));
+  s.activeQuery = 0;
+  ctx->markDirty(kDirtyFragment);
+}
+
+GLAPI void GLAPIENTRY glGetQueryiv(GLenum target, GLenum pname, GLint* params) {
+  GLC_CONTEXT_OR_RETURN();
+  GLC_OUTSIDE_BEGIN_END();
+  if (target != GL_SAMPLES_PASSED) return ctx->recordError(GL_INVALID_ENUM);
+  if (!params) return;
+  switch (pname) {
+    case GL_CURRENT_QUERY: *params = GLint(ctx->st.activeQuery); break;
+    case GL_QUERY_COUNTER_BITS: *params = 64; break;  // the reference's count
+    default: return ctx->recordError(GL_INVALID_ENUM);
+  }
+}
+
+static void queryObject(GLuint id, GLenum pname, GLuint* out) {
+  GLC_CONTEXT_OR_RETURN();
+  GLC_OUTSIDE_BEGIN_END();
+  GLState& s = ctx->st;
+  auto it = s.queries.find(id);
+  if (it == s.queries.end() || !it->second.everBegun || id == s.activeQuery)
+    return ctx->recordError(GL_INVALID_OPERATION);
+  switch (pname) {
+    case GL_QUERY_RESULT: *out = it->second.result; break;
+    case GL_QUERY_RESULT_AVAILABLE: *out = GL_TRUE; break;  // every draw is complete when it returns
+    default: return ctx->recordError(GL_INVALID_ENUM);
+  }
+}
+
+GLAPI void GLAPIENTRY glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint* params) {
+  if (params) queryObject(id, pname, params);
+}
+
+GLAPI void GLAPIENTRY glGetQueryObjectiv(GLuint id, GLenum pname, GLint* params) {
+  if (!params) return;
+  GLuint v = GLuint(*params);
+  queryObject(id, pname, &v);
+  *params = GLint(std::min<GLuint>(v, 0x7fffffffu));
 }
 
 }  // extern "C"
