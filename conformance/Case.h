@@ -8,7 +8,9 @@
 // Before draw() runs, the harness has made a fresh OSMesa RGBA context current on a
 // width x height GL_UNSIGNED_BYTE buffer with 24 depth bits and 8 stencil bits, and cleared
 // colour to the sentinel conf::kSentinel (so "drawn" pixels can be told from untouched ones),
-// depth to 1.0 and stencil to 0. All other state is the GL default. After draw() the harness
+// depth to 1.0 and stencil to 0. A case tagged "accum" also has a 16-bit accumulation buffer
+// (OSMesaCreateContextExt's accumBits), whose contents are undefined until the case clears it.
+// All other state is the GL default. After draw() the harness
 // calls glFinish and records the buffer.
 #pragma once
 #include <GL/gl.h>

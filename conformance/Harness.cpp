@@ -205,6 +205,12 @@ int usage() {
 
 }  // namespace
 
+// Whether the space-separated tag list contains `tag`.
+static bool hasTag(const char* tags, const char* tag) {
+  const std::string t = std::string(" ") + tags + " ";
+  return t.find(std::string(" ") + tag + " ") != std::string::npos;
+}
+
 int main(int argc, char** argv) {
   std::string outdir;
   std::vector<std::string> only;
@@ -303,7 +309,9 @@ int main(int argc, char** argv) {
       return 4;
     }
     std::vector<unsigned char> buf(size_t(w) * h * 4);
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    // Cases tagged "accum" get an accumulation buffer (16 bits per channel on both sides).
+    const int accumBits = hasTag(c->tags, "accum") ? 16 : 0;
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, accumBits, nullptr);
     if (!ctx) {
       std::fprintf(stderr, "conf: %s: OSMesaCreateContextExt failed\n", c->name);
       return 3;

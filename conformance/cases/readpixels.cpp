@@ -158,7 +158,7 @@ CONF_CASE(readpixels_pack_modes, "readpixels", W, H) {
   readRecord("outside_right_rgb_f", 20, -2, 8, 6, GL_RGB, GL_FLOAT, 8 * 6 * 12);
 }
 
-// Stencil indices (set by scissored clears) in every type; the errors of mismatched
+// Stencil indices (set by scissored clears, one through a write mask) in every type; the errors of mismatched
 // formats and types, which leave the client memory untouched.
 CONF_CASE(readpixels_stencil_errors, "readpixels", W, H) {
   scene();
@@ -169,6 +169,12 @@ CONF_CASE(readpixels_stencil_errors, "readpixels", W, H) {
     glClearStencil(b[4]);
     glClear(GL_STENCIL_BUFFER_BIT);
   }
+  // The clear goes through the stencil write mask (§4.2.3): only bits 0x3c take 0xff here.
+  glScissor(4, 2, 14, 9);
+  glStencilMask(0x3c);
+  glClearStencil(0xff);
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glStencilMask(0xff);
   glDisable(GL_SCISSOR_TEST);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   for (const TypeInfo& t : kTypes) {

@@ -10,6 +10,7 @@
 #include "state/AccumBuffer.h"
 #include "state/ArrayState.h"
 #include "state/GLState.h"
+#include "state/RasterPos.h"
 #include "vertex/VertexStage.h"
 
 namespace gl_compat {
@@ -65,6 +66,7 @@ class Context {
   ArrayState arrays;  // client vertex arrays, buffer objects, client attribute stack
   Framebuffer fb;
   AccumBuffer accum;  // when the context was created with accumulation bits (fb.accumBits)
+  RasterPosState rasterPos;  // glRasterPos / glWindowPos (api_raster_pos.cpp)
   GLenum osmesaFormat;
   GLenum error = GL_NO_ERROR;
   uint32_t dirty = kDirtyAll;

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstring>
 
+#include "eval/EvalState.h"
 #include "state/Context.h"
 #include "state/StateQueries.h"
+#include "state/dlist/ListBuilder.h"
 
 using namespace gl_compat;
 
@@ -107,6 +109,30 @@ bool query(Context& c, GLenum pname, GetValue& out) {
     case GL_DEPTH_WRITEMASK: out.set(B, {double(s.depthMask)}); return true;
     case GL_DEPTH_CLEAR_VALUE: out.set(N, {s.clearDepth}); return true;
     case GL_COLOR_CLEAR_VALUE: out.set(N, {s.clearColor[0], s.clearColor[1], s.clearColor[2], s.clearColor[3]}); return true;
+    case GL_ACCUM_CLEAR_VALUE: {
+      const float* a = c.accum.clearValue;
+      out.set(N, {a[0], a[1], a[2], a[3]});
+      return true;
+    }
+    // The raster position (§2.13, table 6.6): stored floats; colours unclamped, read as integers
+    // the reference's way (Kind::Color).
+    case GL_CURRENT_RASTER_POSITION: {
+      const float* p = c.rasterPos.position;
+      out.set(F, {p[0], p[1], p[2], p[3]});
+      return true;
+    }
+    case GL_CURRENT_RASTER_POSITION_VALID: out.set(B, {double(c.rasterPos.valid)}); return true;
+    case GL_CURRENT_RASTER_DISTANCE: out.set(F, {c.rasterPos.distance}); return true;
+    case GL_CURRENT_RASTER_COLOR: {
+      const float* k = c.rasterPos.color;
+      out.set(Kind::Color, {k[0], k[1], k[2], k[3]});
+      return true;
+    }
+    case GL_CURRENT_RASTER_TEXTURE_COORDS: {
+      const float* t = c.rasterPos.texCoord[s.activeTexture];
+      out.set(F, {t[0], t[1], t[2], t[3]});
+      return true;
+    }
     case GL_STENCIL_CLEAR_VALUE: out.set(I, {double(s.clearStencil)}); return true;
     case GL_SCISSOR_BOX: out.set(I, {double(s.scissor[0]), double(s.scissor[1]), double(s.scissor[2]), double(s.scissor[3])}); return true;
     case GL_COLOR_WRITEMASK: out.set(B, {double(s.colorMask[0]), double(s.colorMask[1]), double(s.colorMask[2]), double(s.colorMask[3])}); return true;
@@ -228,6 +254,17 @@ bool query(Context& c, GLenum pname, GetValue& out) {
   if (int n, kind; arrayQuery(c, pname, out.v, &n, &kind)) {
     out.kind = kind ? B : I;
     out.n = n;
+    return true;
+  }
+  // Evaluator grids and limits (src/eval/EvalState.h): kind 1 Bool, 2 Float, else Int.
+  if (int n, kind; evalQuery(c, pname, out.v, &n, &kind)) {
+    out.kind = kind == 1 ? B : kind == 2 ? F : I;
+    out.n = n;
+    return true;
+  }
+  // Display lists (LIST_INDEX, LIST_MODE, LIST_BASE, MAX_LIST_NESTING).
+  if (double d; listStateQuery(c, pname, &d)) {
+    out.set(I, {d});
     return true;
   }
   return false;

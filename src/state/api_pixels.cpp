@@ -1,5 +1,6 @@
 // src/state/api_pixels.cpp — glClear (GL 1.5 §4.2.3): the colour, depth, stencil and
-// accumulation buffers inside the scissor box, through the colour and depth masks.
+// accumulation buffers inside the scissor box, through the colour, depth and stencil write
+// masks.
 // glReadPixels is in api_read_pixels.cpp.
 #include <algorithm>
 #include <cstring>
@@ -50,10 +51,13 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask) {
     }
   }
   if ((mask & GL_STENCIL_BUFFER_BIT) && fb.stencilBits) {
-    const uint8_t v = uint8_t(s.clearStencil & 0xff);
+    // Through the stencil write mask (§4.2.3): only the mask's bits take the clear value.
+    const uint8_t v = uint8_t(s.clearStencil & 0xff), m = uint8_t(s.stencil.writeMask & 0xffu);
     for (int y = y0; y < y1; ++y) {
-      const size_t row = size_t(y) * size_t(fb.width);
-      std::fill(fb.stencil.begin() + row + x0, fb.stencil.begin() + row + x1, v);
+      uint8_t* row = fb.stencil.data() + size_t(y) * size_t(fb.width);
+      if (m == 0xff) std::fill(row + x0, row + x1, v);
+      else if (m)
+        for (int x = x0; x < x1; ++x) row[x] = uint8_t((row[x] & ~m) | (v & m));
     }
   }
   if ((mask & GL_ACCUM_BUFFER_BIT) && fb.accumBits) clearAccumBuffer(*ctx);

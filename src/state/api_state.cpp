@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "eval/EvalState.h"
 #include "state/Context.h"
 #include "state/StateQueries.h"
 
@@ -14,6 +15,11 @@ namespace gl_compat {
 
 // The enable bit behind a capability, or nullptr if the capability is unknown.
 GLboolean* capabilityFlag(Context& c, GLenum cap, uint32_t* dirty) {
+  // The evaluator maps and GL_AUTO_NORMAL (src/eval/EvalState.h): no draw state depends on them.
+  if (GLboolean* f = evalCapability(c, cap)) {
+    *dirty = 0;
+    return f;
+  }
   GLState& s = c.st;
   *dirty = kDirtyFragment;
   switch (cap) {
@@ -68,7 +74,6 @@ const char* missingCapabilityName(GLenum cap) {
     case GL_POLYGON_OFFSET_POINT: return "GL_POLYGON_OFFSET_POINT";
     case GL_POLYGON_STIPPLE: return "GL_POLYGON_STIPPLE";
     case GL_LINE_STIPPLE: return "GL_LINE_STIPPLE";
-    case GL_AUTO_NORMAL: return "GL_AUTO_NORMAL";
     case GL_COLOR_TABLE: return "GL_COLOR_TABLE";
     case GL_CONVOLUTION_1D: return "GL_CONVOLUTION_1D";
     case GL_CONVOLUTION_2D: return "GL_CONVOLUTION_2D";
@@ -76,8 +81,6 @@ const char* missingCapabilityName(GLenum cap) {
     case GL_MINMAX: return "GL_MINMAX";
     default: break;
   }
-  if ((cap >= GL_MAP1_COLOR_4 && cap <= GL_MAP1_VERTEX_4) || (cap >= GL_MAP2_COLOR_4 && cap <= GL_MAP2_VERTEX_4))
-    return "evaluator maps (GL_MAP1_*/GL_MAP2_*)";
   return nullptr;
 }
 
