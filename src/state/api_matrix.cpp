@@ -41,19 +41,46 @@ Mat4 fromColumnMajor(const float* v) {
   return m;
 }
 
-// §2.11.2 glRotate: rotation by angle degrees about (x,y,z), normalised.
-Mat4 rotation(double angle, double x, double y, double z) {
-  const double len = std::sqrt(x * x + y * y + z * z);
-  if (len == 0.0 || !std::isfinite(len)) return Mat4(1.0f);  // Mesa leaves the matrix unchanged
-  x /= len;
-  y /= len;
-  z /= len;
-  const double a = angle * (M_PI / 180.0);
-  const double c = std::cos(a), s = std::sin(a), ic = 1.0 - c;
-  const double m[16] = {x * x * ic + c,     y * x * ic + z * s, x * z * ic - y * s, 0,
-                        x * y * ic - z * s, y * y * ic + c,     y * z * ic + x * s, 0,
-                        x * z * ic + y * s, y * z * ic - x * s, z * z * ic + c,     0,
-                        0,                  0,                  0,                  1};
+// §2.11.2 glRotate: rotation by angle degrees about (x,y,z), normalised — in the reference's
+// arithmetic, which decides the matrix's last bits (probed: glRotatef(25, 0.3, 1, 0.2) gave
+// 1-ulp differences in 6 entries when this was computed in double): angle·π/180 in double,
+// rounded to float, then sinf and cosf; a rotation about one coordinate axis writes c and ±s
+// alone (the rest stays the identity's exact 0 and 1); otherwise the axis is normalised in
+// float and each entry is (1−c)·ab ± c or ± a·s in float. An axis shorter than 1e-4 leaves
+// the matrix unchanged. glRotated rounds its arguments to float first, as the reference does.
+Mat4 rotation(float angle, float x, float y, float z) {
+  const float rad = float(double(angle) * M_PI / 180.0);
+  const float s = sinf(rad), c = cosf(rad);
+  float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  auto M = [&m](int row, int col) -> float& { return m[col * 4 + row]; };
+  if (x == 0.0f && y == 0.0f && z != 0.0f) {
+    M(0, 0) = c, M(1, 1) = c;
+    M(0, 1) = z < 0.0f ? s : -s;
+    M(1, 0) = z < 0.0f ? -s : s;
+  } else if (x == 0.0f && z == 0.0f && y != 0.0f) {
+    M(0, 0) = c, M(2, 2) = c;
+    M(0, 2) = y < 0.0f ? -s : s;
+    M(2, 0) = y < 0.0f ? s : -s;
+  } else if (y == 0.0f && z == 0.0f && x != 0.0f) {
+    M(1, 1) = c, M(2, 2) = c;
+    M(1, 2) = x < 0.0f ? s : -s;
+    M(2, 1) = x < 0.0f ? -s : s;
+  } else {
+    const float mag = std::sqrt(x * x + y * y + z * z);
+    if (!(mag > 1.0e-4f)) return Mat4(1.0f);  // also NaN: the matrix is left unchanged
+    x /= mag, y /= mag, z /= mag;
+    const float xx = x * x, yy = y * y, zz = z * z, xy = x * y, yz = y * z, zx = z * x;
+    const float xs = x * s, ys = y * s, zs = z * s, oneC = 1.0f - c;
+    M(0, 0) = (oneC * xx) + c;
+    M(0, 1) = (oneC * xy) - zs;
+    M(0, 2) = (oneC * zx) + ys;
+    M(1, 0) = (oneC * xy) + zs;
+    M(1, 1) = (oneC * yy) + c;
+    M(1, 2) = (oneC * yz) - xs;
+    M(2, 0) = (oneC * zx) - ys;
+    M(2, 1) = (oneC * yz) + xs;
+    M(2, 2) = (oneC * zz) + c;
+  }
   return fromColumnMajor(m);
 }
 
@@ -62,22 +89,25 @@ void frustumOrOrtho(bool frustum, double l, double r, double b, double t, double
   GLC_OUTSIDE_BEGIN_END();
   if (l == r || b == t || n == f || (frustum && (n <= 0 || f <= 0)))
     return ctx->recordError(GL_INVALID_VALUE);
-  double m[16] = {0};
-  if (frustum) {  // §2.11.2 equation for glFrustum
-    m[0] = 2 * n / (r - l);
-    m[5] = 2 * n / (t - b);
-    m[8] = (r + l) / (r - l);
-    m[9] = (t + b) / (t - b);
-    m[10] = -(f + n) / (f - n);
+  // The §2.11.2 matrices in the reference's arithmetic: the arguments rounded to float, every
+  // entry computed in float (probed: in double, 9 entries of 6 uneven boxes were 1 ulp off).
+  const float L = float(l), R = float(r), B = float(b), T = float(t), N = float(n), F = float(f);
+  float m[16] = {0};
+  if (frustum) {
+    m[0] = (2.0f * N) / (R - L);
+    m[5] = (2.0f * N) / (T - B);
+    m[8] = (R + L) / (R - L);
+    m[9] = (T + B) / (T - B);
+    m[10] = -(F + N) / (F - N);
     m[11] = -1;
-    m[14] = -2 * f * n / (f - n);
+    m[14] = -(2.0f * F * N) / (F - N);
   } else {
-    m[0] = 2 / (r - l);
-    m[5] = 2 / (t - b);
-    m[10] = -2 / (f - n);
-    m[12] = -(r + l) / (r - l);
-    m[13] = -(t + b) / (t - b);
-    m[14] = -(f + n) / (f - n);
+    m[0] = 2.0f / (R - L);
+    m[5] = 2.0f / (T - B);
+    m[10] = -2.0f / (F - N);
+    m[12] = -(R + L) / (R - L);
+    m[13] = -(T + B) / (T - B);
+    m[14] = -(F + N) / (F - N);
     m[15] = 1;
   }
   apply(fromColumnMajor(m), false);
@@ -131,7 +161,9 @@ GLAPI void GLAPIENTRY glMultTransposeMatrixf(const GLfloat* m) { if (m) multOrLo
 GLAPI void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) { if (m) multOrLoadTranspose(m, false); }
 
 GLAPI void GLAPIENTRY glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { apply(rotation(a, x, y, z), false); }
-GLAPI void GLAPIENTRY glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) { apply(rotation(a, x, y, z), false); }
+GLAPI void GLAPIENTRY glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
+  apply(rotation(float(a), float(x), float(y), float(z)), false);
+}
 
 GLAPI void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z) {
   Mat4 m(1.0f);

@@ -104,18 +104,25 @@ TEST_F(Matrix, RotateMatchesGlmForManyAnglesAndAxes) {
   } cases[] = {{90, 0, 0, 1},  {30, 1, 0, 0},    {-45, 0, 1, 0},   {123.4, 1, 2, 3},
                {-200, -3, 0.5, 7}, {360, 0, 1, 1}, {0.001, 5, -5, 1}, {45, 0, 0, 10}};
   for (const R& r : cases) {
+    // glRotated rounds its arguments to float, as the reference does; both forms then compute
+    // in the reference's float arithmetic (sinf/cosf of the float angle in radians, float
+    // products), within a few ulps of the exact rotation. The exact bits are compared with the
+    // reference by the conformance case transform_rotate_matrix_bits.
+    const glm::dmat4 want = glm::rotate(glm::dmat4(1.0), glm::radians(double(float(r.angle))),
+                                        glm::dvec3(float(r.x), float(r.y), float(r.z)));
+    // Every entry is at most 1 in magnitude: a few float ulps of 1 (cos 90° is −4.4e-8 in float).
+    const double tol = 4 * double(FLT_EPSILON);
     glLoadIdentity();
     glRotated(r.angle, r.x, r.y, r.z);
-    // glm::rotate normalises the axis, as glRotate does.
-    const glm::dmat4 want = glm::rotate(glm::dmat4(1.0), glm::radians(r.angle), glm::dvec3(r.x, r.y, r.z));
-    // Built in double and rounded once: a rounding of the same real number, but entries
-    // that cancel to ~0 are judged against 1e-6 of the matrix (cos 90° is 6e-17 in double).
-    expectMatrixNear(getMatrix(GL_MODELVIEW_MATRIX), want, 1, 1e-6, "glRotated");
+    const glm::dmat4 gotD = getMatrix(GL_MODELVIEW_MATRIX);
     glLoadIdentity();
     glRotatef(float(r.angle), float(r.x), float(r.y), float(r.z));
-    const glm::dmat4 wantF = glm::rotate(glm::dmat4(1.0), glm::radians(double(float(r.angle))),
-                                         glm::dvec3(float(r.x), float(r.y), float(r.z)));
-    expectMatrixNear(getMatrix(GL_MODELVIEW_MATRIX), wantF, 1, 1e-6, "glRotatef");
+    const glm::dmat4 gotF = getMatrix(GL_MODELVIEW_MATRIX);
+    for (int c = 0; c < 4; ++c)
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_NEAR(gotD[c][k], want[c][k], tol) << "glRotated " << r.angle << ": column " << c << " row " << k;
+        EXPECT_EQ(gotF[c][k], gotD[c][k]) << "glRotatef and glRotated agree";
+      }
   }
   // A rotation is orthonormal with determinant 1.
   glLoadIdentity();
