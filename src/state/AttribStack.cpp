@@ -9,6 +9,7 @@
 
 #include "state/Context.h"
 #include "state/StateQueries.h"
+#include "state/dlist/ListBuilder.h"
 
 namespace gl_compat {
 
@@ -76,7 +77,16 @@ struct Mover {
 // handled by saveAttribs / restoreAttribs themselves).
 void groupFields(Context& c, GLbitfield mask, AttribSnapshot& snap, Mover mv) {
   GLState& s = c.st;
-  if (mask & GL_CURRENT_BIT) mv(s.current, snap.current);
+  if (mask & GL_CURRENT_BIT) {
+    mv(s.current, snap.current);
+    mv(c.rasterPos, snap.rasterPos);  // the raster position is current state (table 6.6)
+  }
+  if (mask & GL_ACCUM_BUFFER_BIT) mv(c.accum.clearValue, snap.accumClear);
+  if (mask & GL_LIST_BIT) mv(listsOf(c).base, snap.listBase);
+  if (mask & GL_EVAL_BIT) {
+    if (mv.save) snap.eval = saveEvalAttribs(c);
+    else restoreEvalAttribs(c, snap.eval);
+  }
   if (mask & GL_ENABLE_BIT) {
     uint32_t dirty;
     for (size_t i = 0; i < std::size(kEnableCaps); ++i) mv(*capabilityFlag(c, kEnableCaps[i], &dirty), snap.enables[i]);

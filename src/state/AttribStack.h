@@ -1,8 +1,9 @@
 // src/state/AttribStack.h — glPushAttrib / glPopAttrib (GL 1.5 §6.1.14, Table 6.x "attribute"
 // column): what one push saves of each attribute group, and the restore of the groups its mask
-// names. Groups of features that do not exist yet (accumulation, evaluators, line and point
-// sizes, stipples, display-list base) save the parts of their state that exist (e.g.
-// the LINE_SMOOTH enable); whoever adds such a feature adds its state here too.
+// names. Groups of features that do not exist yet (line and point sizes, stipples) save the
+// parts of their state that exist (e.g. the LINE_SMOOTH enable); whoever adds such a feature
+// adds its state here too. ENABLE_BIT does not yet cover the evaluator map enables (EVAL_BIT
+// does).
 // The LIGHTi enables are restored by ENABLE_BIT as well as LIGHTING_BIT, as §6.1.14's table
 // says; the reference (Mesa 22.3.6) restores them only with LIGHTING_BIT (probed: a bug).
 #pragma once
@@ -10,7 +11,9 @@
 
 #include <array>
 
+#include "eval/EvalState.h"
 #include "state/GLState.h"
+#include "state/RasterPos.h"
 
 namespace gl_compat {
 
@@ -26,6 +29,7 @@ struct TextureUnitSnapshot {  // TEXTURE_BIT, per unit
 struct AttribSnapshot {
   GLbitfield mask = 0;
   CurrentValues current;                             // CURRENT_BIT
+  RasterPosState rasterPos;
   std::array<GLboolean, 32> enables{};               // ENABLE_BIT: kEnableCaps order (AttribStack.cpp)
   uint32_t clipPlaneEnabled = 0;                     // ENABLE_BIT, TRANSFORM_BIT
   std::array<uint8_t, kMaxTextureUnits> texEnabled{}, texGenEnabled{};  // ENABLE_BIT
@@ -61,6 +65,9 @@ struct AttribSnapshot {
   GLboolean multisample[5] = {};                     // MULTISAMPLE_BIT
   float sampleCoverageValue = 1;
   GLboolean sampleCoverageInvert = GL_FALSE;
+  float accumClear[4] = {};                          // ACCUM_BUFFER_BIT
+  EvalAttribs eval;                                  // EVAL_BIT
+  GLuint listBase = 0;                               // LIST_BIT
   GLuint activeTexture = 0;                          // TEXTURE_BIT
   std::array<TextureUnitSnapshot, kMaxTextureUnits> units;
 };

@@ -170,3 +170,40 @@ TEST_F(AttribStack, TextureGroup) {
 }
 
 }  // namespace
+
+namespace {
+
+// The groups whose state came with the accumulation buffer, display lists, evaluators and the
+// raster position (session 4): ACCUM_BUFFER_BIT, LIST_BIT, EVAL_BIT, and the raster position in
+// CURRENT_BIT.
+TEST_F(AttribStack, AccumListEvalAndRasterPosition) {
+  glClearAccum(0.25f, 0.5f, -0.5f, 1);
+  glListBase(7);
+  glMapGrid1f(5, 0, 1);
+  glEnable(GL_MAP1_VERTEX_3);
+  glRasterPos3f(-0.25f, 0.5f, 0.5f);  // window (3, 6), z 0.75 in the 8x8 viewport
+  glPushAttrib(GL_ACCUM_BUFFER_BIT | GL_LIST_BIT | GL_EVAL_BIT | GL_CURRENT_BIT);
+  glClearAccum(0, 0, 0, 0);
+  glListBase(99);
+  glMapGrid1f(11, 0, 2);
+  glDisable(GL_MAP1_VERTEX_3);
+  glRasterPos2f(0.75f, -0.75f);
+  glPopAttrib();
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  GLfloat accum[4], pos[4];
+  glGetFloatv(GL_ACCUM_CLEAR_VALUE, accum);
+  EXPECT_EQ(accum[0], 0.25f);
+  EXPECT_EQ(accum[2], -0.5f);
+  GLint base = 0, grid = 0;
+  glGetIntegerv(GL_LIST_BASE, &base);
+  EXPECT_EQ(base, 7);
+  glGetIntegerv(GL_MAP1_GRID_SEGMENTS, &grid);
+  EXPECT_EQ(grid, 5);
+  EXPECT_TRUE(glIsEnabled(GL_MAP1_VERTEX_3));
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
+  EXPECT_EQ(pos[0], 3.0f);
+  EXPECT_EQ(pos[1], 6.0f);
+  EXPECT_EQ(pos[2], 0.75f);
+}
+
+}  // namespace
