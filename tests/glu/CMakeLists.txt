@@ -33,3 +33,20 @@ if(GL_COMPAT_REF_GLU AND NOT GL_COMPAT_SANITIZE)
             $<TARGET_FILE:glu_quadric_trace_ours> $<TARGET_FILE:glu_quadric_trace_ref> ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(glu_quadrics_trace PROPERTIES LABELS unit TIMEOUT 120)
 endif()
+
+# Tessellation: TessTrace.cpp records the callbacks of ~40 polygons; built with our
+# src/glu/GluTess*.cpp and with Debian's -lGLU alone, then `glu_tess_trace_ours --compare`
+# checks what must agree (covered region, boundary loops, combine positions, errors).
+file(GLOB GLU_TESS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/glu/GluTess*.cpp)
+add_executable(glu_tess_trace_ours ${CMAKE_CURRENT_SOURCE_DIR}/TessTrace.cpp ${GLU_TESS_SOURCES})
+target_include_directories(glu_tess_trace_ours PRIVATE ${PROJECT_SOURCE_DIR}/include/gl_compat ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(glu_tess_trace_ours PRIVATE ${GL_COMPAT_WARNINGS})
+if(GL_COMPAT_REF_GLU AND NOT GL_COMPAT_SANITIZE)
+  add_executable(glu_tess_trace_ref ${CMAKE_CURRENT_SOURCE_DIR}/TessTrace.cpp)
+  target_link_libraries(glu_tess_trace_ref PRIVATE ${GL_COMPAT_REF_GLU})
+  target_compile_options(glu_tess_trace_ref PRIVATE ${GL_COMPAT_WARNINGS})
+  add_test(NAME glu_tess_trace
+    COMMAND sh -c "\"$0\" \"$2/tess_ours.txt\" && \"$1\" \"$2/tess_ref.txt\" && \"$0\" --compare \"$2/tess_ours.txt\" \"$2/tess_ref.txt\""
+            $<TARGET_FILE:glu_tess_trace_ours> $<TARGET_FILE:glu_tess_trace_ref> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(glu_tess_trace PROPERTIES LABELS unit TIMEOUT 300)
+endif()
