@@ -6,8 +6,8 @@
 //     them: (v0, v1, v2) counter-clockwise, (v1, v0, v2) clockwise (GL terms);
 //   - per-pixel evaluation fma(dzdy, y, fma(dzdx, x, z0)) at integer y-down pixel coordinates;
 //   - z24 = round-half-even(z * 16777215) in float;
-//   - the vertex stage's fused multiply-adds: clip = M*v by FMAs, window = fma(ndc, scale,
-//     offset) for vertices the clipper did not make.
+//   - the vertex stage: clip = M*v unfused, ((m0·x + m1·y) + m2·z) + m3·w, and window =
+//     fma(ndc, scale, offset) for vertices the clipper did not make.
 // A difference in any of these moves some recorded values by one unit.
 #include <cstdio>
 #include <vector>
@@ -91,8 +91,8 @@ CONF_CASE(depth_probe_viewport_fma, "depth", 80, 48) {
   recordDepth("z", 0, 0, 80, 48, 3);
 }
 
-// Perspective and a rotated modelview: clip coordinates from the reference's fused
-// multiply-add matrix transform; 1/w varies, depth is still linear in window space.
+// Perspective and a rotated modelview: clip coordinates from the reference's
+// matrix transform (unfused); 1/w varies, depth is still linear in window space.
 CONF_CASE(depth_probe_perspective, "depth", 80, 64) {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -105,4 +105,30 @@ CONF_CASE(depth_probe_perspective, "depth", 80, 64) {
   const float v[3][3] = {{-1.4f, -1.1f, 0.2f}, {1.45f, -0.9f, 0.8f}, {0.15f, 1.35f, -0.5f}};
   triangle(v, 0, 1, 2);
   recordDepth("z", 0, 0, 80, 64, 3);
+}
+
+// The MVP transform is not fused: vertices with exact components (1.5, -1.0, 0.0) under a
+// rotation, where a fused x·m0 + y·m1 + z·m2 + w·m3 chain rounds differently in the clip
+// coordinates, which moves most depth values of the triangle by one unit (probed: 474 of 648
+// for the first scene, 27 of 550 for the second; the unfused left-to-right order misses none).
+CONF_CASE(depth_probe_transform_unfused, "depth", 80, 64) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1, 1, -0.8, 0.8, 1, 10);
+  const float v[3][3] = {{-1.5f, -1.2f, 0.0f}, {1.5f, -1.0f, 0.9f}, {0.2f, 1.3f, -0.4f}};
+  depthAlways();
+  for (int scene = 0; scene < 2; ++scene) {
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    if (scene == 0) {
+      glTranslatef(0, 0, -3);
+      glRotatef(40, 1, 0.5f, 0);
+    } else {
+      glTranslatef(0.1f, -0.05f, -3.3f);
+      glRotatef(37, 0.8f, 0.45f, 0.1f);
+    }
+    triangle(v, 0, 1, 2);
+    recordDepth(scene == 0 ? "a" : "b", 0, 0, 80, 64, 2);
+  }
 }

@@ -91,7 +91,10 @@ struct Assembler {
     for (size_t i = 0; i < n; ++i) {
       ClipVertex& cv = verts[i];
       cv.generated = false;
-      cv.clip = Fused ? transformFused(vs.mvp, b.pos[i]) : transform(vs.mvp, b.pos[i]);
+      // Unfused, ((m0·x + m1·y) + m2·z) + m3·w, in both numerics: the reference's vertex shader
+      // does not fuse the MVP transform (probed: fused misses up to 474 of 648 depth values of
+      // conformance depth_probe_transform_unfused; this order misses none).
+      cv.clip = transform(vs.mvp, b.pos[i]);
       frustumDistances(cv.clip, cv.dist);
       if (vs.numUserPlanes) {
         const Vec4 eye = transform(vs.modelview, b.pos[i]);

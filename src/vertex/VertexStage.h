@@ -63,8 +63,8 @@ struct VertexState {
   Vec4 userPlane[8]{};   // eye space, enabled planes only (MAX_CLIP_PLANES 8)
   int numUserPlanes = 0;
   float vpScale[3] = {1, 1, 1}, vpOffset[3] = {0, 0, 0};  // window = ndc * scale + offset
-  // llvmpipe profile: the reference's vertex arithmetic. Clip coordinates by fused
-  // multiply-adds (transformFused), window = fma(ndc, scale, offset) for the vertices the
+  // llvmpipe profile: the reference's vertex arithmetic. Clip coordinates unfused (as in the
+  // exact profile), window = fma(ndc, scale, offset) for the vertices the
   // clipper did not make (the reference's vertex shader; its C clipper leaves the ones it
   // makes unfused), and y down: validate() flips the y scale and offset, and the raster key's
   // llvmpipeNumerics reads y that way (raster/Raster.h).
