@@ -41,3 +41,4 @@ if(GL_COMPAT_BUILD_TESTS)
     add_subdirectory(bench)
   endif()
 endif()
+add_subdirectory(demos)  # the GLUT texture demos (demos/README.md); after tests/ for glut_ref

@@ -26,10 +26,25 @@ if(TARGET conf_ref)
 
   # The gate: llvmpipe as shipped against our llvmpipe profile. Second opinions (softpipe,
   # GALLIVM_PERF=no_aos_sampling) are slow and never gate: scripts/report.sh runs them.
+  # Program mode (issue 8): the GLUT demos of programs/programs.txt, headless on both sides, each
+  # frame a case (runner_programs.cpp). conf_glinfo_{ours,ref} tell the runner both sides' GL
+  # version and extensions, for the reference's MESA_*_OVERRIDE. The demos (demo_NAME and
+  # demo_NAME_ref, demos/) need the reference GLUT of tests/glut.
+  set(CONF_PROGRAMS)
+  if(TARGET glut_ref)
+    gl_compat_dual_program(conf_glinfo SOURCES programs/GlInfo.cpp)
+    # Preloaded into our side's programs: their frames' near-edge masks (programs/EdgeShim.cpp).
+    add_library(conf_program_edges MODULE programs/EdgeShim.cpp)
+    target_link_libraries(conf_program_edges PRIVATE gl_compat gl_compat_glut ${CMAKE_DL_LIBS})
+    target_compile_options(conf_program_edges PRIVATE ${GL_COMPAT_WARNINGS})
+    set_target_properties(conf_program_edges PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set(CONF_PROGRAMS --programs ${CMAKE_CURRENT_SOURCE_DIR}/programs/programs.txt
+        --program-dir $<TARGET_FILE_DIR:conf_glinfo_ours> --program-dir ${CMAKE_BINARY_DIR}/demos)
+  endif()
   add_test(NAME conformance
     COMMAND conf_runner --ours $<TARGET_FILE:conf_ours> --ref $<TARGET_FILE:conf_ref>
             --out ${CONF_OUT} --ours-env GL_COMPAT_PROFILE=llvmpipe ${CONF_MANIFESTS}
-            --opinion ours-exact:GL_COMPAT_PROFILE=exact)
+            --opinion ours-exact:GL_COMPAT_PROFILE=exact ${CONF_PROGRAMS})
   set_tests_properties(conformance PROPERTIES LABELS conformance TIMEOUT 3600)
 else()
   # Sanitizer (or reference-less) build: no conf_ref to compare against. Render all our cases

@@ -6,6 +6,11 @@
 //   conf_runner --ours EXE --ref EXE --out DIR --tolerances FILE --xfail FILE
 //               [--ours-env K=V]... [--ref-env K=V]... [--opinion NAME:K=V[,K=V]]...
 //               [--only NAME[,NAME]]... [--timeout SECONDS_PER_CASE]
+//               [--programs MANIFEST --program-dir DIR [--program-dir DIR]...]
+//
+// With --programs, the GLUT programs of MANIFEST (conformance/programs/programs.txt) are rendered
+// headless too, by ours (EXE) and the reference (EXE_ref, found in a --program-dir), and each frame
+// joins the results as case program_NAME_fFRAME (runner_programs.cpp).
 //
 // Writes DIR/ours, DIR/ref, DIR/<opinion>/ (each program's raw output, cases.tsv, info.txt and
 // log.txt), DIR/png/NAME_{ours,ref,diff}.png and NAME_<opinion>{,_diff}.png (top-down),
@@ -28,6 +33,7 @@
 #include <thread>
 
 #include "runner_common.h"
+#include "runner_programs.h"
 
 namespace fs = std::filesystem;
 using namespace confrun;
@@ -39,7 +45,8 @@ int usage(const char* why) {
   std::fprintf(stderr,
                "usage: conf_runner --ours EXE --ref EXE --out DIR --tolerances FILE --xfail FILE\n"
                "                   [--ours-env K=V]... [--ref-env K=V]... [--opinion NAME:K=V[,K=V]]...\n"
-               "                   [--only NAME[,NAME]]... [--timeout SECONDS_PER_CASE (120)]\n");
+               "                   [--only NAME[,NAME]]... [--timeout SECONDS_PER_CASE (120)]\n"
+               "                   [--programs MANIFEST --program-dir DIR [--program-dir DIR]...]\n");
   return 2;
 }
 
@@ -90,6 +97,8 @@ struct Options {
   std::vector<std::pair<std::string, Env>> opinions;
   std::vector<std::string> only;
   int timeout = 120;  // seconds per case
+  std::string programs;                  // program-mode manifest, empty: none
+  std::vector<std::string> programDirs;  // where its executables are
 };
 
 // The texturing bar of issue 3, for every case carrying a texturing tag: max channel difference
@@ -237,6 +246,10 @@ int main(int argc, char** argv) {
       opt.opinions.emplace_back(s.substr(0, colon), env);
     } else if (a == "--only" && (v = value())) {
       for (auto& n : splitCommas(v)) opt.only.push_back(n);
+    } else if (a == "--programs" && (v = value())) {
+      opt.programs = v;
+    } else if (a == "--program-dir" && (v = value())) {
+      opt.programDirs.push_back(v);
     } else if (a == "--timeout" && (v = value())) {
       opt.timeout = std::max(1, std::atoi(v));
     } else {
@@ -251,6 +264,14 @@ int main(int argc, char** argv) {
   if (!manErr.empty()) {
     std::fprintf(stderr, "%s", manErr.c_str());
     return 2;
+  }
+  std::vector<ProgramSpec> programs;
+  if (!opt.programs.empty()) {
+    if (opt.programDirs.empty()) return usage("--programs needs at least one --program-dir");
+    if (!loadPrograms(opt.programs, &programs, &manErr)) {
+      std::fprintf(stderr, "%s", manErr.c_str());
+      return 2;
+    }
   }
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -299,12 +320,23 @@ int main(int argc, char** argv) {
       threads[i] = std::thread([s = sides[i], &opt] { runSide(*s, opt.only, opt.timeout); });
     for (auto& t : threads) t.join();
   }
+  // Then the programs (after the cases: both compete for the same two cores).
+  SideRun progOurs, progRef;
+  std::vector<std::string> programNotes;
+  if (!programs.empty()) {
+    ProgramConfig pc;
+    pc.outDir = opt.out, pc.dirs = opt.programDirs, pc.oursEnv = opt.oursEnv, pc.refEnv = opt.refEnv;
+    pc.only.insert(opt.only.begin(), opt.only.end());
+    pc.timeoutSeconds = opt.timeout;
+    runPrograms(pc, programs, progOurs, progRef, programNotes);
+    for (const auto& n : programNotes) std::printf("note: %s\n", n.c_str());
+  }
   run.ours = &ours;
   run.ref = &ref;
   for (const auto& s : opinions) run.opinions.push_back(&s);
 
   bool programProblem = false;
-  for (const SideRun* s : {&ours, &ref}) {
+  for (const SideRun* s : {&ours, &ref, &progOurs, &progRef}) {
     for (const auto& p : s->problems) std::printf("PROBLEM %s: %s\n", s->label.c_str(), p.c_str());
     programProblem |= !s->problems.empty() || !s->crashed.empty();
   }
@@ -322,6 +354,17 @@ int main(int argc, char** argv) {
         r.order = int(results.size());
         results.push_back(r);
       }
+  // The program frames, after every case, evaluated against the program sides (no opinions).
+  const size_t caseCount = results.size();
+  for (const CaseInfo& c : progOurs.listed)
+    if (seen.insert(c.name).second) {
+      CaseResult r;
+      r.name = c.name, r.tags = c.tags, r.width = c.width, r.height = c.height;
+      r.order = int(results.size());
+      results.push_back(r);
+    }
+  for (const ProgramSpec& p : programs)
+    for (int f = 0; f < p.frames; ++f) seen.insert(programCaseName(p, f));
   for (const auto& n : opt.only)
     if (!seen.count(n) && ours.problems.empty() && ref.problems.empty()) {
       std::fprintf(stderr, "conf_runner: --only names %s, which neither program registers\n", n.c_str());
@@ -334,7 +377,10 @@ int main(int argc, char** argv) {
     std::vector<std::thread> workers(nThreads);
     for (auto& w : workers)
       w = std::thread([&] {
-        for (size_t i; (i = next++) < results.size();) evaluateCase(results[i], opt, ours, ref, opinions, man);
+        for (size_t i; (i = next++) < results.size();) {
+          if (i < caseCount) evaluateCase(results[i], opt, ours, ref, opinions, man);
+          else evaluateCase(results[i], opt, progOurs, progRef, {}, man);
+        }
       });
     for (auto& w : workers) w.join();
   }
