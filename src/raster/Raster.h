@@ -45,6 +45,9 @@ struct RasterState {
   bool countSamples = false;
   GLCompatTriangleHook hook = nullptr;
   void* hookUser = nullptr;
+  // GL_SELECT / GL_FEEDBACK render mode: primitives go here instead of being rasterized
+  // (raster/PrimitiveSink.h). Null in GL_RENDER mode.
+  struct PrimitiveSink* sink = nullptr;
   // Set when the context rasterizes with more than one thread (GL_COMPAT_THREADS): triangles
   // are kept there until finishRaster(). Null: each triangle is shaded as it is set up.
   std::unique_ptr<TileBinner> binner;

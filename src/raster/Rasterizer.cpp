@@ -37,6 +37,7 @@
 #include "raster/SimdLevel.h"
 #include "raster/Lanes.h"
 #include "raster/Numeric.h"
+#include "raster/PrimitiveSink.h"
 #include "raster/Setup.h"
 
 namespace gl_compat {
@@ -325,6 +326,7 @@ void currentTriangleHook(GLCompatTriangleHook* hook, void** user) {
 
 void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex& v1,
                     const WinVertex& v2, const float* flatColor, const float* flatSpec) {
+  if (rs.sink) return sinkTriangle(rs, v0, v1, v2);  // selection or feedback (§5.2, §5.3)
   GLCompatStats& st = *rs.stats;
   const WinVertex* v[3] = {&v0, &v1, &v2};
   // llvmpipe numerics: y is the reference's y-down window coordinate (Raster.h).

@@ -1,6 +1,7 @@
 // src/state/Context.cpp — context lifetime, the current-context pointer (the one piece of
 // mutable global state, thread-local), validation of state into a draw description.
 #include "state/Context.h"
+#include "state/SelectFeedback.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -181,6 +182,12 @@ void Context::validate() {
     vs.needEye |= vs.texGen[u].needsEye();
     vs.needNormal |= vs.texGen[u].needsNormal();
   }
+  // GL_FEEDBACK reports unit 0's coordinates (§5.3); from a unit that does not texture, as
+  // given (probed: neither texgen nor the texture matrix applies).
+  if (feedbackTexCoords && !(vs.texUnits & 1u)) {
+    vs.texUnits |= 1u;
+    vs.texMatrixIdentity |= 1u;
+  }
   // Lighting (§2.14, lighting/Lighting.h): off costs nothing past this flag.
   vs.lighting = st.light.lighting != GL_FALSE;
   if (vs.lighting) {
@@ -214,6 +221,7 @@ void Context::validate() {
   rs.frontIsCCW = st.frontFace == GL_CCW;
   rs.forceGeneric = forceGeneric;
   rs.countSamples = st.activeQuery != 0;
+  rs.sink = renderMode == GL_RENDER ? nullptr : static_cast<PrimitiveSink*>(&selectFeedbackOf(*this));
   rs.stats = &stats;
   dirty = 0;
 }

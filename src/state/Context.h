@@ -37,6 +37,7 @@ class Context {
     batch.texUnits = 0;
     for (int u = 0; u < kMaxTextureUnits; ++u)
       if (st.tex.units[u].enabled) batch.texUnits = u + 1;
+    if (feedbackTexCoords && batch.texUnits == 0) batch.texUnits = 1;  // feedback reports unit 0's
     // Normals per vertex only when a unit in use generates a coordinate from them.
     batch.hasNormals = st.light.lighting != GL_FALSE;
     for (int u = 0; u < batch.texUnits; ++u)
@@ -90,6 +91,12 @@ class Context {
   std::shared_ptr<struct ListBuilder> compiling;
   // Evaluator maps, grids and enables (src/eval/, GL 1.5 §5.1); created on first use.
   std::shared_ptr<struct EvalState> eval;
+  // glRenderMode (§5.2-5.3): selection and feedback state (state/SelectFeedback.h), created on
+  // first use; feedbackTexCoords: GL_FEEDBACK with a type that reports texture coordinates, so
+  // unit 0's are recorded and transformed even when no unit textures.
+  GLenum renderMode = GL_RENDER;
+  bool feedbackTexCoords = false;
+  std::shared_ptr<struct SelectFeedback> selectFeedback;
 };
 
 // Records an error on the current context, if there is one (used by generated stubs).

@@ -79,6 +79,7 @@ GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value) {
   if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD)
     return ctx->recordError(GL_INVALID_ENUM);
   if (!ctx->fb.accumBits) return ctx->recordError(GL_INVALID_OPERATION);  // §4.2.4: no buffer
+  if (ctx->renderMode != GL_RENDER) return;  // selection and feedback: no buffer changes (as Mesa)
   Framebuffer& fb = ctx->fb;
   AccumBuffer& acc = ctx->accum;
   acc.fit(fb.width, fb.height);

@@ -8,6 +8,7 @@
 
 #include "state/ArrayState.h"
 #include "state/Context.h"
+#include "state/SelectFeedback.h"
 #include "state/api_vertex_impl.h"
 #include "vertex/ArrayFetch.h"
 
@@ -405,7 +406,7 @@ GLAPI void GLAPIENTRY glGetPointerv(GLenum pname, void** params) {
     case GL_INDEX_ARRAY_POINTER: k = kArrIndex; break;
     case GL_TEXTURE_COORD_ARRAY_POINTER: k = kArrTexCoord0 + int(ctx->st.tex.clientActive); break;
     case GL_FEEDBACK_BUFFER_POINTER:
-    case GL_SELECTION_BUFFER_POINTER: *params = nullptr; return;  // feedback/selection: not yet
+    case GL_SELECTION_BUFFER_POINTER: *params = selectFeedbackPointer(*ctx, pname); return;
     default: return ctx->recordError(GL_INVALID_ENUM);
   }
   *params = const_cast<void*>(va.arr[k].pointer);

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "state/Context.h"
+#include "state/SelectFeedback.h"
 
 using namespace gl_compat;
 
@@ -94,7 +95,11 @@ GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
   if (width < 0 || height < 0) return ctx->recordError(GL_INVALID_VALUE);
   RasterPosState& r = ctx->rasterPos;
   if (!r.valid) return;  // nothing drawn, and the position does not move
-  if (bitmap && width > 0 && height > 0) drawBitmap(*ctx, width, height, xorig, yorig, bitmap);
+  // Feedback mode reports the bitmap as a token and the raster position; selection mode draws
+  // nothing and records no hit (§5.2-5.3, as the reference); both still move the position.
+  if (ctx->renderMode == GL_FEEDBACK) selectFeedbackOf(*ctx).rasterPosToken(GL_BITMAP_TOKEN, r);
+  else if (ctx->renderMode == GL_RENDER && bitmap && width > 0 && height > 0)
+    drawBitmap(*ctx, width, height, xorig, yorig, bitmap);
   r.position[0] += xmove;
   r.position[1] += ymove;
 }

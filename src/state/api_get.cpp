@@ -7,6 +7,7 @@
 
 #include "eval/EvalState.h"
 #include "state/Context.h"
+#include "state/SelectFeedback.h"
 #include "state/StateQueries.h"
 #include "state/dlist/ListBuilder.h"
 
@@ -260,6 +261,11 @@ bool query(Context& c, GLenum pname, GetValue& out) {
   if (int n, kind; evalQuery(c, pname, out.v, &n, &kind)) {
     out.kind = kind == 1 ? B : kind == 2 ? F : I;
     out.n = n;
+    return true;
+  }
+  // Selection and feedback (state/SelectFeedback.h).
+  if (double d; selectFeedbackQuery(c, pname, &d)) {
+    out.set(I, {d});
     return true;
   }
   // Display lists (LIST_INDEX, LIST_MODE, LIST_BASE, MAX_LIST_NESTING).

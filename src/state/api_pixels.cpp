@@ -17,6 +17,7 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask) {
   GLC_OUTSIDE_BEGIN_END();
   const GLbitfield all = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
   if (mask & ~all) return ctx->recordError(GL_INVALID_VALUE);
+  if (ctx->renderMode != GL_RENDER) return;  // selection and feedback clear nothing (as Mesa)
   Framebuffer& fb = ctx->fb;
   const GLState& s = ctx->st;
   int x0 = 0, y0 = 0, x1 = fb.width, y1 = fb.height;

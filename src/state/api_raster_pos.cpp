@@ -19,6 +19,7 @@
 #include <glm/matrix.hpp>
 
 #include "state/Context.h"
+#include "state/SelectFeedback.h"
 #include "state/RasterPos.h"
 
 using namespace gl_compat;
@@ -208,6 +209,8 @@ void setRasterPos(Context& c, const Vec4& obj) {
     const Vec4 out = transform(s.texture[u].top(), tc);
     for (int i = 0; i < 4; ++i) r.texCoord[u][i] = out[i];
   }
+  // A valid raster position is a hit in selection mode (§5.2; probed: its window z).
+  if (c.renderMode == GL_SELECT) selectFeedbackOf(c).hit(r.position[2]);
 }
 
 void setWindowPos(Context& c, float x, float y, float z) {

@@ -343,7 +343,7 @@ void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& 
       // that draw along v1–v3 (measured; SPEC_NOTES 0), as it splits indexed quads always
       // (VertexBatch::indexed). The last vertex provokes either way.
       for (size_t i = 0; i + 3 < n; i += 4) {
-        if (as.anyClipped || batch.indexed) {
+        if (as.anyClipped || batch.indexed || rs.sink) {  // selection/feedback: the draw module's split
           as.triangle(i, i + 1, i + 3, i + 3);
           as.triangle(i + 1, i + 2, i + 3, i + 3);
         } else {
