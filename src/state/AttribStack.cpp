@@ -144,6 +144,7 @@ void groupFields(Context& c, GLbitfield mask, AttribSnapshot& snap, Mover mv) {
   if (mask & GL_FOG_BIT) mv(s.fog, snap.fog);  // with the FOG enable
   if (mask & GL_LINE_BIT) mv(s.lineSmooth, snap.lineSmooth);
   if (mask & GL_POINT_BIT) mv(s.pointSmooth, snap.pointSmooth);
+  moveLinePointAttribs(s.lp, snap.lp, mask, mv);  // state/LinePointState.h
   if (mask & GL_HINT_BIT)
     for (int i = 0; i < 7; ++i) mv(*hintSlot(s, i), snap.hints[i]);
   if (mask & GL_LIGHTING_BIT) {
@@ -153,6 +154,7 @@ void groupFields(Context& c, GLbitfield mask, AttribSnapshot& snap, Mover mv) {
   if (mask & GL_PIXEL_MODE_BIT) {
     mv(s.readBuffer, snap.readBuffer);
     mv(s.tex.transfer, snap.transfer);
+    mv(s.pixelMode, snap.pixelMode);
   }
   if (mask & GL_MULTISAMPLE_BIT) {
     for (int i = 0; i < 5; ++i) mv(*multisampleSlot(s, i), snap.multisample[i]);

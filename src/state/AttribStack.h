@@ -57,11 +57,13 @@ struct AttribSnapshot {
   StencilState stencil;
   FogState fog;                                      // FOG_BIT
   GLboolean lineSmooth = GL_FALSE, pointSmooth = GL_FALSE;  // LINE_BIT, POINT_BIT
+  LinePointState lp;  // LINE_BIT, POINT_BIT, POLYGON_BIT, POLYGON_STIPPLE_BIT, ENABLE_BIT parts
   GLenum hints[7] = {};                              // HINT_BIT
   LightingState light;                               // LIGHTING_BIT
   GLenum shadeModel = GL_SMOOTH;
   GLenum readBuffer = GL_FRONT;                      // PIXEL_MODE_BIT
   PixelTransfer transfer;
+  PixelModeState pixelMode;
   GLboolean multisample[5] = {};                     // MULTISAMPLE_BIT
   float sampleCoverageValue = 1;
   GLboolean sampleCoverageInvert = GL_FALSE;

@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "state/LightingState.h"
+#include "state/LinePointState.h"
 #include "state/Math.h"
+#include "state/PixelMapState.h"
 #include "state/TextureState.h"
 
 namespace gl_compat {
@@ -109,6 +111,7 @@ struct GLState {
   GLenum frontFace = GL_CCW;
   GLenum polygonMode[2] = {GL_FILL, GL_FILL};  // front, back
   GLenum shadeModel = GL_SMOOTH;
+  LinePointState lp;  // line width and stipple, point size and parameters, polygon offset and stipple
 
   // Pixel operations (table 6.17) and framebuffer control (table 6.18)
   GLboolean scissorTest = GL_FALSE;
@@ -141,6 +144,8 @@ struct GLState {
 
   // Pixels (table 6.20)
   PixelStoreModes pack, unpack;
+  PixelModeState pixelMode;  // zoom, MAP_COLOR ... (PIXEL_MODE_BIT; state/PixelMapState.h)
+  PixelMaps pixelMaps;       // glPixelMap tables (not pushed: state/PixelMapState.h)
 
   // Hints (table 6.31)
   GLenum hintPerspective = GL_DONT_CARE, hintPointSmooth = GL_DONT_CARE,

@@ -98,8 +98,6 @@ bool query(Context& c, GLenum pname, GetValue& out) {
     case GL_ALPHA_BIAS: out.set(F, {s.tex.transfer.bias[3]}); return true;
     case GL_DEPTH_SCALE: out.set(F, {s.tex.transfer.depthScale}); return true;
     case GL_DEPTH_BIAS: out.set(F, {s.tex.transfer.depthBias}); return true;
-    case GL_MAP_COLOR: case GL_MAP_STENCIL: out.set(B, {0}); return true;
-    case GL_INDEX_SHIFT: case GL_INDEX_OFFSET: out.set(I, {0}); return true;
     case GL_VIEWPORT: out.set(I, {double(s.viewport[0]), double(s.viewport[1]), double(s.viewport[2]), double(s.viewport[3])}); return true;
     case GL_DEPTH_RANGE: out.set(N, {s.depthRange[0], s.depthRange[1]}); return true;
     case GL_CULL_FACE_MODE: out.set(I, {double(s.cullFace)}); return true;
@@ -259,6 +257,18 @@ bool query(Context& c, GLenum pname, GetValue& out) {
   }
   // Evaluator grids and limits (src/eval/EvalState.h): kind 1 Bool, 2 Float, else Int.
   if (int n, kind; evalQuery(c, pname, out.v, &n, &kind)) {
+    out.kind = kind == 1 ? B : kind == 2 ? F : I;
+    out.n = n;
+    return true;
+  }
+  // Lines, points, polygon offset (state/LinePointState.h): kind 1 Bool, 2 Float, else Int.
+  if (int n, kind; linePointQuery(c, pname, out.v, &n, &kind)) {
+    out.kind = kind == 1 ? B : kind == 2 ? F : I;
+    out.n = n;
+    return true;
+  }
+  // Pixel zoom, maps and MAP_COLOR ... (state/PixelMapState.h): kind 1 Bool, 2 Float, else Int.
+  if (int n, kind; pixelModeQuery(c, pname, out.v, &n, &kind)) {
     out.kind = kind == 1 ? B : kind == 2 ? F : I;
     out.n = n;
     return true;
