@@ -48,7 +48,7 @@ void renderAfter() {
 
 // Triangles, a quad (split v1-v3), a polygon (fan with v0 last), glPassThrough, a clipped
 // triangle (the clipped polygon's fan) and a culled one, in GL_3D.
-CONF_CASE(feedback_polygons_3d, "select-feedback", 64, 48) {
+CONF_CASE(feedback_polygons_3d, "feedback", 64, 48) {
   static GLfloat fb[512];
   glFeedbackBuffer(512, GL_3D, fb);
   glRenderMode(GL_FEEDBACK);
@@ -89,7 +89,7 @@ CONF_CASE(feedback_polygons_3d, "select-feedback", 64, 48) {
 // colour), flat shading (each vertex still reports its own colour), colours outside [0, 1]
 // (clamped), texture coordinates from texgen and the texture matrix with texturing disabled,
 // and w under a perspective projection.
-CONF_CASE(feedback_color_texture, "select-feedback", 64, 48) {
+CONF_CASE(feedback_color_texture, "feedback", 64, 48) {
   static GLfloat fb[1024];
   glFeedbackBuffer(1024, GL_3D_COLOR, fb);
   glRenderMode(GL_FEEDBACK);
@@ -167,7 +167,7 @@ CONF_CASE(feedback_color_texture, "select-feedback", 64, 48) {
 
 // glBitmap reports a BITMAP_TOKEN with the raster position (before its move) and moves it;
 // an invalid raster position reports nothing; glClear does nothing in feedback mode.
-CONF_CASE(feedback_bitmap_tokens, "select-feedback", 64, 48) {
+CONF_CASE(feedback_bitmap_tokens, "feedback", 64, 48) {
   static GLfloat fb[256];
   glClearColor(0, 0, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT);
@@ -204,7 +204,7 @@ CONF_CASE(feedback_bitmap_tokens, "select-feedback", 64, 48) {
 // wraps to 0), clipped triangles hit with their clipped depths, culled ones do not, zero-area
 // ones do (culling them as back faces), a valid raster position is a hit, and a hit with no
 // names is written at glRenderMode.
-CONF_CASE(select_hit_records, "select-feedback", 64, 48) {
+CONF_CASE(select_hit_records, "selection", 64, 48) {
   static GLuint sel[256];
   glSelectBuffer(256, sel);
   glRenderMode(GL_SELECT);
@@ -266,7 +266,7 @@ CONF_CASE(select_hit_records, "select-feedback", 64, 48) {
 
 // The name stack's errors and limits, the buffers' errors, queries, and overflow (-1, with
 // the records written up to the buffer's end).
-CONF_CASE(select_feedback_errors, "select-feedback", 32, 32) {
+CONF_CASE(select_feedback_errors, "selection", 32, 32) {
   static GLuint sel[64];
   static GLfloat fb[64];
   glRenderMode(GL_SELECT);  // no buffer yet: INVALID_OPERATION, and the mode changes anyway
@@ -334,6 +334,51 @@ CONF_CASE(select_feedback_errors, "select-feedback", 32, 32) {
     std::snprintf(key, sizeof key, "fov%d", i);
     conf::record(key, fb[i]);
   }
+  recordError("err");
+  renderAfter();
+}
+
+// Classic picking: gluPickMatrix around a few cursor positions over a 4 x 3 grid of named,
+// depth-staggered quads drawn under a perspective projection; each pick's hit records are
+// recorded field by field.
+CONF_CASE(select_pick_grid, "selection", 64, 48) {
+  static GLuint sel[512];
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  const double picks[4][2] = {{8, 8}, {33.5, 20}, {48, 40}, {2, 46}};
+  for (int k = 0; k < 4; ++k) {
+    glSelectBuffer(512, sel);
+    glRenderMode(GL_SELECT);
+    glInitNames();
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPickMatrix(picks[k][0], picks[k][1], 9, 9, viewport);
+    gluPerspective(50, 64.0 / 48.0, 1, 20);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0, 0, -4);
+    glRotatef(20, 1, 0, 0);
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 4; ++i) {
+        glPushName(GLuint(j * 4 + i + 1));
+        const float x = -2.0f + float(i), y = -1.5f + float(j), z = 0.3f * float((i + j) % 3);
+        glBegin(GL_QUADS);
+        glVertex3f(x, y, z);
+        glVertex3f(x + 1.1f, y, z);
+        glVertex3f(x + 1.1f, y + 1.1f, z - 0.2f);
+        glVertex3f(x, y + 1.1f, z - 0.2f);
+        glEnd();
+        glPopName();
+      }
+    const GLint hits = glRenderMode(GL_RENDER);
+    char prefix[16];
+    std::snprintf(prefix, sizeof prefix, "p%d_", k);
+    recordSelect(prefix, hits, sel, hits > 0 ? hits * 4 : 0);
+  }
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
   recordError("err");
   renderAfter();
 }
