@@ -39,6 +39,7 @@
 #include "raster/Numeric.h"
 #include "raster/PrimitiveSink.h"
 #include "raster/Setup.h"
+#include "raster/QuadSetup.h"
 
 namespace gl_compat {
 namespace {
@@ -478,3 +479,76 @@ extern "C" GLAPI void GLAPIENTRY gl_compatSetTriangleHook(GLCompatTriangleHook h
   gl_compat::gHookUser.store(user, std::memory_order_release);
   gl_compat::gHook.store(hook, std::memory_order_release);
 }
+
+// ---- Line and point quads (raster/QuadSetup.h): the corners and planes come from the line and
+// point setups; here they become two triangles' edge functions with the triangle tie rule (each
+// centre on the shared diagonal goes to exactly one of them, so the pair covers what the quad
+// covers), and the planes are used as given.
+namespace gl_compat {
+
+void rasterQuad(const RasterState& rs, const QuadSetup& q) {
+  const bool lp = rs.key.llvmpipeNumerics;
+  const int fbHeight = rs.fb->height;
+  // Mirror the y-down rows onto the GL lattice, exactly as rasterTriangle does.
+  int64_t X[4], Y[4];
+  for (int i = 0; i < 4; ++i) {
+    X[i] = q.X[i];
+    Y[i] = int64_t(fbHeight - 1) * 256 - q.Y[i];
+  }
+  RasterKey key = rs.key;
+  key.perspective = q.perspective;
+  Setup s;
+  s.fragU = &rs.frag;
+  s.texU = &rs.tex;
+  s.texQ1 = q.texQ1;
+  for (int c = 0; c < 4; ++c) s.flat[c] = q.flat[c];
+  for (int c = 0; c < 3; ++c) s.flatSpec[c] = q.flatSpec[c];
+  // Planes: the llvmpipe core evaluates at y-down rows (Setup::yFlip) as given; the exact core at
+  // GL rows r = H-1-row: c + dy*(H-1) - dy*r.
+  auto conv = [&](const Plane& p) {
+    if (lp) return p;
+    Plane o;
+    o.c = p.c + p.dy * float(fbHeight - 1);
+    o.dx = p.dx;
+    o.dy = -p.dy;
+    return o;
+  };
+  s.z = conv(q.z);
+  s.oow = conv(q.oow);
+  for (int c = 0; c < 4; ++c) s.col[c] = conv(q.col[c]);
+  for (unsigned m = key.texUnits; m; m &= m - 1) {
+    const int u = __builtin_ctz(m);
+    for (int k = 0; k < 4; ++k) s.tex[u][k] = conv(q.tex[u][k]);
+  }
+  for (int c = 0; c < 3; ++c) s.spec[c] = conv(q.spec[c]);
+  s.fog = conv(q.fog);
+  s.yFlip = lp ? fbHeight - 1 : 0;
+  s.white = isWhite(key, s);
+  s.colourIsOow = colourIsOow(key, s);
+  static constexpr int kTris[2][3] = {{0, 1, 2}, {0, 2, 3}};
+  for (const auto& t : kTris) {
+    const int64_t tx[3] = {X[t[0]], X[t[1]], X[t[2]]}, ty[3] = {Y[t[0]], Y[t[1]], Y[t[2]]};
+    const int64_t area = (tx[1] - tx[0]) * (ty[2] - ty[0]) - (tx[2] - tx[0]) * (ty[1] - ty[0]);
+    if (area == 0) continue;
+    const bool ccw = area > 0;
+    const int order[3] = {0, ccw ? 1 : 2, ccw ? 2 : 1};
+    for (int k = 0; k < 3; ++k) {
+      const int a = order[k], b = order[(k + 1) % 3];
+      const int64_t dx = tx[b] - tx[a], dy = ty[b] - ty[a];
+      const bool inclusive = dy < 0 || (dy == 0 && dx > 0);  // as rasterTriangle
+      s.A[k] = -dy * (1 << kSubpixelBits);
+      s.B[k] = dx * (1 << kSubpixelBits);
+      s.C[k] = dy * tx[a] - dx * ty[a] + (inclusive ? 0 : -1);
+    }
+    const int64_t xmin = std::min({tx[0], tx[1], tx[2]}), xmax = std::max({tx[0], tx[1], tx[2]});
+    const int64_t ymin = std::min({ty[0], ty[1], ty[2]}), ymax = std::max({ty[0], ty[1], ty[2]});
+    s.x0 = int(std::max<int64_t>(rs.rect[0], -floorDiv(-xmin, 256)));
+    s.y0 = int(std::max<int64_t>(rs.rect[1], -floorDiv(-ymin, 256)));
+    s.x1 = int(std::min<int64_t>(rs.rect[2], floorDiv(xmax, 256) + 1));
+    s.y1 = int(std::min<int64_t>(rs.rect[3], floorDiv(ymax, 256) + 1));
+    if (s.x0 >= s.x1 || s.y0 >= s.y1) continue;
+    shadeOrKeep(rs, s, key);
+  }
+}
+
+}  // namespace gl_compat

@@ -148,6 +148,7 @@ void Context::validate() {
   vs.vpScale[2] = (f - n) * 0.5f;
   vs.vpOffset[2] = (n + f) * 0.5f;
   vs.flat = st.shadeModel == GL_FLAT;
+  buildLinePointParams(st, vs);  // api_lines_points.cpp
 
   RasterState& rs = rasterState;
   RasterKey key{};
@@ -256,11 +257,6 @@ uint8_t Context::validateTextures(bool llvmpipe) {
 }
 
 void Context::flushBatch() {
-  if (batch.mode == GL_POINTS || batch.mode == GL_LINES || batch.mode == GL_LINE_STRIP ||
-      batch.mode == GL_LINE_LOOP) {
-    if (!batch.pos.empty()) reportMissingOnce("rasterization of points and lines");
-    return;
-  }
   if (batch.mode == GL_QUADS && batch.materials.empty()) {
     // Mesa merges a quads draw only onto one whose vertex count is a multiple of four.
     // (A batch with glMaterial inside is drawn on its own: its per-vertex materials.)
@@ -290,8 +286,6 @@ void Context::drawPending() {
 }
 
 void Context::draw(const VertexBatch& b) {
-  if (st.polygonMode[0] != GL_FILL || st.polygonMode[1] != GL_FILL)
-    reportMissingOnce("glPolygonMode LINE/POINT rasterization (drawn filled)");
   validate();
   // Current values the batch did not record per vertex (VertexBatch::secondary, fogCoord).
   vertexState.secondary = st.current.secondaryColor;

@@ -20,6 +20,10 @@ GLboolean* capabilityFlag(Context& c, GLenum cap, uint32_t* dirty) {
     *dirty = 0;
     return f;
   }
+  if (GLboolean* f = linePointCapability(c, cap)) {  // state/LinePointState.h
+    *dirty = kDirtyRaster;
+    return f;
+  }
   GLState& s = c.st;
   *dirty = kDirtyFragment;
   switch (cap) {
@@ -69,11 +73,6 @@ int textureTargetBit(GLenum cap) {
 // one reports it (GL_INVALID_OPERATION + one line on stderr) instead of GL_INVALID_ENUM.
 const char* missingCapabilityName(GLenum cap) {
   switch (cap) {
-    case GL_POLYGON_OFFSET_FILL: return "GL_POLYGON_OFFSET_FILL";
-    case GL_POLYGON_OFFSET_LINE: return "GL_POLYGON_OFFSET_LINE";
-    case GL_POLYGON_OFFSET_POINT: return "GL_POLYGON_OFFSET_POINT";
-    case GL_POLYGON_STIPPLE: return "GL_POLYGON_STIPPLE";
-    case GL_LINE_STIPPLE: return "GL_LINE_STIPPLE";
     case GL_COLOR_TABLE: return "GL_COLOR_TABLE";
     case GL_CONVOLUTION_1D: return "GL_CONVOLUTION_1D";
     case GL_CONVOLUTION_2D: return "GL_CONVOLUTION_2D";

@@ -2,6 +2,7 @@
 // §2.10–2.14, SPEC_NOTES 5.5–5.7), and two-sided lighting's colour choice per triangle.
 #include "vertex/VertexStage.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "raster/Numeric.h"
@@ -22,6 +23,7 @@ struct ClipVertex {
   float spec[3], backSpec[3];  // secondary colours (VertexState::colorSum only; back: twoSide)
   float fogc;              // fog coordinate (VertexState::fog only)
   Vec4 tex[kMaxTexUnits];  // units of VertexState::texUnits only
+  float pointSize;         // GL_POINTS only: the size after attenuation and clamping
   bool generated;  // made by the clipper (VertexState::llvmpipeArithmetic); no initialiser:
                    // the clipper's vertex arrays stay trivially constructed
 };
@@ -76,6 +78,8 @@ struct Assembler {
   std::vector<uint32_t> outMask;  // bit p: outside plane p; bit 31: non-finite
   int numPlanes;
   bool anyClipped = false;  // some vertex lies outside a clip plane (or is not finite)
+  const uint8_t* edgeFlags = nullptr;  // VertexBatch::edgeFlag (polygon modes), null: all true
+  size_t edgeFlagCount = 0;
 
   Assembler(const VertexState& v, const RasterState& r) : vs(v), rs(r), numPlanes(kFrustumPlanes + v.numUserPlanes) {}
 
@@ -152,6 +156,18 @@ struct Assembler {
         }
         if ((vs.texMatrixIdentity >> u) & 1u) cv.tex[u] = tc;
         else cv.tex[u] = Fused ? transformFused(vs.texMatrix[u], tc) : transform(vs.texMatrix[u], tc);
+      }
+      if (b.mode == GL_POINTS || vs.unfilled.active) {
+        // Attenuation by the eye distance |z_eye| (findings §6.3), clamped even without it.
+        float d = 0.0f;
+        if (vs.point.attenuate) {
+          const Mat4& mv = vs.modelview;
+          const Vec4& p = b.pos[i];
+          d = std::fabs(mv[0][2] * p.x + mv[1][2] * p.y + mv[2][2] * p.z + mv[3][2] * p.w);
+        }
+        cv.pointSize = pointSizeFor(vs.point, d);
+      } else {
+        cv.pointSize = 0.0f;
       }
       uint32_t m = 0;
       for (int p = 0; p < numPlanes; ++p)
@@ -243,6 +259,180 @@ struct Assembler {
                 verts[prov].backSpec);
   }
 
+  // A point is clipped by its centre alone: outside any plane, it is dropped whole; inside, all
+  // of it is drawn, past the viewport too (findings §8).
+  void point(size_t i) {
+    if (outMask[i]) return;
+    rasterPoint(rs, vs.point, toWindow(verts[i]), verts[i].pointSize);
+  }
+
+  // One segment i0 -> i1 (i1 provokes, §2.13.7 table 2.12), clipped as the reference's draw
+  // module clips lines (findings §8): per plane either end is outside of, the parameters
+  // t1 = max(t1, d1/(d1 - d0)) and t0 = max(t0, d0/(d0 - d1)); dropped when t0 + t1 >= 1. A
+  // clipped end is out + t·(in − out), made window coordinates unfused (ClipVertex::generated).
+  // reset: the segment restarts the stipple pattern (a segment dropped here never resets it).
+  void line(size_t i0, size_t i1, bool reset) {
+    const uint32_t m0 = outMask[i0], m1 = outMask[i1];
+    if ((m0 | m1) & (1u << 31)) return;  // not finite
+    if (m0 & m1) return;                 // both outside one plane
+    const float* flat = verts[i1].color;
+    const float* flatSpec = verts[i1].spec;
+    if (!(m0 | m1)) {
+      rasterLineStippled(rs, vs.line, toWindow(verts[i0]), toWindow(verts[i1]), flat, flatSpec, reset);
+      return;
+    }
+    const ClipVertex &v0 = verts[i0], &v1 = verts[i1];
+    float t0 = 0.0f, t1 = 0.0f;
+    for (int p = 0; p < numPlanes; ++p) {
+      if (!((m0 | m1) & (1u << p))) continue;
+      const float d0 = v0.dist[p], d1 = v1.dist[p];
+      if (d1 < 0.0f) t1 = std::max(t1, d1 / (d1 - d0));
+      if (d0 < 0.0f) t0 = std::max(t0, d0 / (d0 - d1));
+      if (t0 + t1 >= 1.0f) return;
+    }
+    ClipVertex a, b;
+    if (m0) lerp(a, t0, v0, v1);
+    else a = v0;
+    if (m1) lerp(b, t1, v1, v0);
+    else b = v1;
+    rasterLineStippled(rs, vs.line, toWindow(a), toWindow(b), flat, flatSpec, reset);
+  }
+
+  // ---- glPolygonMode LINE / POINT: the reference's unfilled stage (findings §7), after
+  // clipping and the viewport, per decomposed triangle. flags bit i: edge e_i (e0 = a->b,
+  // e1 = b->c, e2 = c->a) belongs to the polygon's boundary; it is drawn when the edge flag of
+  // its first vertex is true too. reset: the triangle starts a primitive (line stipple).
+  bool edgeFlagOf(size_t i) const { return edgeFlags == nullptr || i >= edgeFlagCount || edgeFlags[i] != 0; }
+
+  void unfilled(size_t i0, size_t i1, size_t i2, size_t prov, unsigned flags, bool reset) {
+    ++rs.stats->trianglesIn;
+    const uint32_t m0 = outMask[i0], m1 = outMask[i1], m2 = outMask[i2];
+    if ((m0 | m1 | m2) & (1u << 31)) {
+      ++rs.stats->trianglesDegenerate;
+      return;
+    }
+    const unsigned ef = flags & ((edgeFlagOf(i0) ? 1u : 0u) | (edgeFlagOf(i1) ? 2u : 0u) | (edgeFlagOf(i2) ? 4u : 0u));
+    const ClipVertex& pv = verts[prov];
+    if ((m0 | m1 | m2) == 0) {
+      const ClipVertex* c[3] = {&verts[i0], &verts[i1], &verts[i2]};
+      WinVertex w[3] = {toWindow(*c[0]), toWindow(*c[1]), toWindow(*c[2])};
+      unfilledWindow(w, c, ef, pv, reset);
+      return;
+    }
+    if (m0 & m1 & m2) return;
+    ++rs.stats->trianglesClipped;
+    // Sutherland–Hodgman as clipAndDraw, carrying each vertex's flag of the edge that starts at
+    // it: an edge along a clip plane is not a polygon edge (not probed; findings §7.3).
+    ClipVertex bufA[kMaxPolyVerts], bufB[kMaxPolyVerts];
+    bool fa[kMaxPolyVerts], fb[kMaxPolyVerts];
+    ClipVertex *in = bufA, *out = bufB;
+    bool *fin = fa, *fout = fb;
+    in[0] = verts[i0], in[1] = verts[i1], in[2] = verts[i2];
+    fin[0] = ef & 1u, fin[1] = ef & 2u, fin[2] = ef & 4u;
+    int n = 3;
+    const uint32_t planes = m0 | m1 | m2;
+    for (int p = 0; p < numPlanes && n >= 3; ++p) {
+      if (!(planes & (1u << p))) continue;
+      int m = 0;
+      for (int i = 0; i < n; ++i) {
+        const int j = (i + 1) % n;
+        const ClipVertex& prev = in[i];
+        const ClipVertex& cur = in[j];
+        const float dc = cur.dist[p], dp = prev.dist[p];
+        if (!(dp < 0.0f)) {
+          fout[m] = fin[i];
+          out[m++] = prev;
+        }
+        if ((dc < 0.0f) != (dp < 0.0f)) {
+          if (dc < 0.0f) {
+            fout[m] = false;  // from the exit point along the plane
+            lerp(out[m++], dc / (dc - dp), cur, prev);
+          } else {
+            fout[m] = fin[i];  // from the entry point along prev -> cur
+            lerp(out[m++], dp / (dp - dc), prev, cur);
+          }
+        }
+      }
+      std::swap(in, out);
+      std::swap(fin, fout);
+      n = m;
+    }
+    if (n < 3) return;
+    WinVertex w[kMaxPolyVerts];
+    for (int i = 0; i < n; ++i) w[i] = toWindow(in[i]);
+    // The clipped polygon as the fan (v[i-1], v[i], v[0]), boundary edges flagged.
+    for (int i = 2; i < n; ++i) {
+      const unsigned f = (fin[i - 1] ? 1u : 0u) | (i == n - 1 && fin[n - 1] ? 2u : 0u) | (i == 2 && fin[0] ? 4u : 0u);
+      const ClipVertex* c[3] = {&in[i - 1], &in[i], &in[0]};
+      WinVertex t[3] = {w[i - 1], w[i], w[0]};
+      unfilledWindow(t, c, f, pv, reset && i == 2);
+    }
+  }
+
+  // One triangle in window coordinates: cull, face, two-sided colours, offset, then edges or
+  // points (findings §7.2), or the filled triangle for a FILL face.
+  void unfilledWindow(WinVertex* w, const ClipVertex* const* c, unsigned ef, const ClipVertex& pv, bool reset) {
+    const float ex = w[0].x - w[2].x, ey = w[0].y - w[2].y, fx = w[1].x - w[2].x, fy = w[1].y - w[2].y;
+    const float det = ex * fy - ey * fx;
+    // Counter-clockwise on screen is a negative det with y down (the llvmpipe profile's window
+    // y), positive with GL's y up.
+    const bool ccw = vs.llvmpipeArithmetic ? det < 0.0f : det > 0.0f;
+    const bool front = ccw == rs.frontIsCCW;
+    if ((rs.cullFront || rs.cullBack) && !(det != 0.0f)) {
+      ++rs.stats->trianglesCulled;
+      return;
+    }
+    if ((front && rs.cullFront) || (!front && rs.cullBack)) {
+      ++rs.stats->trianglesCulled;
+      return;
+    }
+    const float* flat = pv.color;
+    const float* flatSpec = pv.spec;
+    if (vs.lighting && vs.light.twoSide && !front) {
+      for (int i = 0; i < 3; ++i) useBack(w[i], *c[i]);
+      flat = pv.back;
+      flatSpec = pv.backSpec;
+    }
+    const GLenum mode = vs.unfilled.mode[front ? 0 : 1];
+    if (mode == GL_FILL) {
+      rasterTriangle(rs, w[0], w[1], w[2], flat, flatSpec);
+      return;
+    }
+    if ((mode == GL_LINE && vs.unfilled.offsetLine) || (mode == GL_POINT && vs.unfilled.offsetPoint)) {
+      // The draw module's offset stage: the slope from this triangle, the unit 2/(2^24 - 1)
+      // (measured, findings §7.2), every vertex clamped to [0, 1].
+      const float ez = w[0].z - w[2].z, fz = w[1].z - w[2].z;
+      const float a = ey * fz - ez * fy, b = ez * fx - ex * fz;
+      const float inv = 1.0f / det;
+      const float dzdx = std::fabs(a * inv), dzdy = std::fabs(b * inv);
+      const float zo = float(double(vs.unfilled.units) * (2.0 / 16777215.0)) + std::max(dzdx, dzdy) * vs.unfilled.factor;
+      for (int i = 0; i < 3; ++i) {
+        const float z = w[i].z + zo;
+        w[i].z = z < 0.0f ? 0.0f : z > 1.0f ? 1.0f : z;
+      }
+    }
+    if (mode == GL_LINE) {
+      static constexpr int kOrder[3] = {2, 0, 1};  // the draw module's edge order (measured)
+      bool first = reset;
+      for (const int e : kOrder) {
+        if (!((ef >> e) & 1u)) continue;
+        rasterLineStippled(rs, vs.line, w[e], w[(e + 1) % 3], flat, flatSpec, first);
+        first = false;
+      }
+      return;
+    }
+    for (int i = 0; i < 3; ++i) {  // GL_POINT: vertex i if edge e_i is drawn
+      if (!((ef >> i) & 1u)) continue;
+      WinVertex p = w[i];
+      if (!rs.key.smooth) {
+        for (int k = 0; k < 4; ++k) p.color[k] = flat[k];
+        if (vs.colorSum)
+          for (int k = 0; k < 3; ++k) p.spec[k] = flatSpec[k];
+      }
+      rasterPoint(rs, vs.point, p, c[i]->pointSize);
+    }
+  }
+
   // Sutherland–Hodgman, one plane at a time in the reference's order. A new vertex lies at
   // t = d_out / (d_out - d_in) from the outside vertex; position and every attribute are
   // lerped linearly in clip space with that t (SPEC_NOTES 5.7).
@@ -303,6 +493,7 @@ struct Assembler {
         for (int k = 0; k < 3; ++k) dst.backSpec[k] = out.backSpec[k] + t * (in.backSpec[k] - out.backSpec[k]);
     }
     if (vs.fog) dst.fogc = out.fogc + t * (in.fogc - out.fogc);
+    dst.pointSize = out.pointSize + t * (in.pointSize - out.pointSize);
     for (unsigned m = vs.texUnits; m; m &= m - 1) {
       const int u = __builtin_ctz(m);
       const Vec4 &a = out.tex[u], &b = in.tex[u];
@@ -314,10 +505,66 @@ struct Assembler {
 
 }  // namespace
 
+namespace {
+
+// glPolygonMode other than FILL: the unfilled stage's decomposition (findings §7.1), which is not
+// the filled one (quads split along v1-v3, polygons as (v_{i+1}, v_{i+2}, v0)), with the
+// boundary flags of each triangle and the primitive's provoking vertex.
+void drawUnfilled(Assembler& as, const VertexBatch& batch) {
+  const size_t n = batch.pos.size();
+  if (!batch.edgeFlag.empty()) {
+    as.edgeFlags = batch.edgeFlag.data();
+    as.edgeFlagCount = batch.edgeFlag.size();
+  }
+  switch (batch.mode) {
+    case GL_TRIANGLES:
+      for (size_t i = 0; i + 2 < n; i += 3) as.unfilled(i, i + 1, i + 2, i + 2, 7, true);
+      break;
+    case GL_TRIANGLE_STRIP:
+      for (size_t i = 0; i + 2 < n; ++i) {
+        if (i & 1) as.unfilled(i + 1, i, i + 2, i + 2, 7, i == 0);
+        else as.unfilled(i, i + 1, i + 2, i + 2, 7, i == 0);
+      }
+      break;
+    case GL_TRIANGLE_FAN:
+      for (size_t i = 0; i + 2 < n; ++i) as.unfilled(0, i + 1, i + 2, i + 2, 7, i == 0);
+      break;
+    case GL_QUADS:
+      for (size_t i = 0; i + 3 < n; i += 4) {
+        as.unfilled(i, i + 1, i + 3, i + 3, 1 | 4, true);
+        as.unfilled(i + 1, i + 2, i + 3, i + 3, 1 | 2, false);
+      }
+      break;
+    case GL_QUAD_STRIP:
+      // Quad (v_{b+2}, v_b, v_{b+1}, v_{b+3}) split as GL_QUADS (measured).
+      for (size_t b = 0; b + 3 < n; b += 2) {
+        as.unfilled(b + 2, b, b + 3, b + 3, 1 | 4, b == 0);
+        as.unfilled(b, b + 1, b + 3, b + 3, 1 | 2, false);
+      }
+      break;
+    case GL_POLYGON:
+      for (size_t i = 0; i + 2 < n; ++i) {
+        const unsigned f = 1u | (i + 3 == n ? 2u : 0u) | (i == 0 ? 4u : 0u);
+        as.unfilled(i + 1, i + 2, 0, 0, f, i == 0);
+      }
+      break;
+    default:
+      break;
+  }
+}
+
+}  // namespace
+
 void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch) {
   const size_t n = batch.pos.size();
   Assembler as(vs, rs);
   ++rs.stats->draws;
+  if (vs.unfilled.active && batch.mode >= GL_TRIANGLES && batch.mode <= GL_POLYGON) {
+    as.load(batch);
+    drawUnfilled(as, batch);
+    finishRaster(rs);
+    return;
+  }
   switch (batch.mode) {
     case GL_TRIANGLES:
       as.load(batch);
@@ -365,8 +612,24 @@ void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& 
       // A fan around v0; the first vertex provokes (gallium, SPEC_NOTES 5.5).
       for (size_t i = 1; i + 1 < n; ++i) as.triangle(i, i + 1, 0, 0);
       break;
+    case GL_POINTS:
+      as.load(batch);
+      for (size_t i = 0; i < n; ++i) as.point(i);
+      break;
+    case GL_LINES:
+      as.load(batch);
+      for (size_t i = 0; i + 1 < n; i += 2) as.line(i, i + 1, true);
+      break;
+    case GL_LINE_STRIP:
+    case GL_LINE_LOOP:
+      as.load(batch);
+      // Each segment is set up on its own, its first vertex as v1 (findings §1.3); a loop closes
+      // with (v_{n-1}, v0), also when n = 2 (measured). The stipple restarts at the first one.
+      for (size_t i = 0; i + 1 < n; ++i) as.line(i, i + 1, i == 0);
+      if (batch.mode == GL_LINE_LOOP && n >= 2) as.line(n - 1, 0, false);
+      break;
     default:
-      break;  // points and lines: the caller reports them (not rasterized yet)
+      break;
   }
   // With several raster threads the triangles were only set up and binned: shade them now,
   // so the draw is complete when it returns, as with one thread.

@@ -7,6 +7,8 @@
 
 #include <vector>
 
+#include "raster/LineSetup.h"
+#include "raster/PointSetup.h"
 #include "raster/Raster.h"
 #include "lighting/Lighting.h"
 #include "state/Math.h"
@@ -44,8 +46,12 @@ struct VertexBatch {
   // one takes VertexState::secondary / fogCoord.
   std::vector<Vec4> secondary;
   std::vector<float> fogCoord;
+  // The edge flag at each glVertex (GL 1.5 §2.6.2), recorded only once some vertex of the batch
+  // has it false (earlier vertices then read true); empty: every flag is true.
+  std::vector<uint8_t> edgeFlag;
   void clear() {
     indexed = false;
+    edgeFlag.clear();
     secondary.clear();
     fogCoord.clear();
     pos.clear();
@@ -103,6 +109,20 @@ struct VertexState {
   // for a vertex the batch recorded none for).
   bool fog = false, fogFromDepth = true;
   float fogCoord = 0.0f;
+  // Lines and points (GL 1.5 §3.3-3.4; the reference's rules: raster/LineSetup.h,
+  // raster/PointSetup.h), validated from state/LinePointState.h.
+  LineParams line;
+  PointParams point;
+  // glPolygonMode (§3.5.4) other than FILL for some face: polygons go through the reference's
+  // unfilled stage (VertexStage.cpp unfilled*): their own decomposition with edge flags, culling
+  // and the two-sided colour choice per triangle in float, polygon offset of LINE and POINT
+  // (lines_points_findings.md §7). FILL faces of such a draw are filled triangles.
+  struct Unfilled {
+    bool active = false;
+    GLenum mode[2] = {GL_FILL, GL_FILL};  // front, back
+    bool offsetLine = false, offsetPoint = false;
+    float factor = 0.0f, units = 0.0f;
+  } unfilled;
 };
 
 void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch);
