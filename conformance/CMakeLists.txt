@@ -24,8 +24,6 @@ if(TARGET conf_ref)
   target_link_libraries(conf_runner PRIVATE PkgConfig::OIIO)
   target_compile_options(conf_runner PRIVATE ${GL_COMPAT_WARNINGS})
 
-  # The gate: llvmpipe as shipped against our llvmpipe profile. Second opinions (softpipe,
-  # GALLIVM_PERF=no_aos_sampling) are slow and never gate: scripts/report.sh runs them.
   # Program mode (issue 8): the GLUT demos of programs/programs.txt, headless on both sides, each
   # frame a case (runner_programs.cpp). conf_glinfo_{ours,ref} tell the runner both sides' GL
   # version and extensions, for the reference's MESA_*_OVERRIDE. The demos (demo_NAME and
@@ -41,11 +39,20 @@ if(TARGET conf_ref)
     set(CONF_PROGRAMS --programs ${CMAKE_CURRENT_SOURCE_DIR}/programs/programs.txt
         --program-dir $<TARGET_FILE_DIR:conf_glinfo_ours> --program-dir ${CMAKE_BINARY_DIR}/demos)
   endif()
+  # The gate: llvmpipe as shipped against our llvmpipe profile. Second opinions (softpipe,
+  # GALLIVM_PERF=no_aos_sampling) are slow and never gate: scripts/report.sh runs them.
   add_test(NAME conformance
     COMMAND conf_runner --ours $<TARGET_FILE:conf_ours> --ref $<TARGET_FILE:conf_ref>
             --out ${CONF_OUT} --ours-env GL_COMPAT_PROFILE=llvmpipe ${CONF_MANIFESTS}
             --opinion ours-exact:GL_COMPAT_PROFILE=exact ${CONF_PROGRAMS})
   set_tests_properties(conformance PROPERTIES LABELS conformance TIMEOUT 3600)
+  if(CONF_PROGRAMS)
+    # A malformed program manifest is refused (exit 2) before anything runs.
+    add_test(NAME conformance_programs_manifest
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_manifest_errors.sh $<TARGET_FILE:conf_runner>
+              ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/programs_manifest)
+    set_tests_properties(conformance_programs_manifest PROPERTIES LABELS conformance TIMEOUT 60)
+  endif()
 else()
   # Sanitizer (or reference-less) build: no conf_ref to compare against. Render all our cases
   # under ASan/UBSan and fail on any crash, sanitizer report or non-zero exit.

@@ -176,6 +176,12 @@ void runPrograms(const ProgramConfig& cfg, const std::vector<ProgramSpec>& progr
     }
   }
   const std::string dir = cfg.outDir + "/programs";
+  auto selected = [&](const ProgramSpec& p) {
+    bool wanted = cfg.only.empty();
+    for (int f = 0; f < p.frames && !wanted; ++f) wanted = cfg.only.count(programCaseName(p, f)) > 0;
+    return wanted;
+  };
+  if (std::none_of(programs.begin(), programs.end(), selected)) return;  // --only names none of them
 
   // The overrides: our version, and "-GL_x" for each extension only the reference has.
   const std::string infoOurs = findExe(cfg.dirs, "conf_glinfo_ours"), infoRef = findExe(cfg.dirs, "conf_glinfo_ref");
@@ -230,9 +236,7 @@ void runPrograms(const ProgramConfig& cfg, const std::vector<ProgramSpec>& progr
   };
   std::vector<Job> jobs;
   for (const ProgramSpec& p : programs) {
-    bool wanted = cfg.only.empty();
-    for (int f = 0; f < p.frames && !wanted; ++f) wanted = cfg.only.count(programCaseName(p, f)) > 0;
-    if (!wanted) continue;
+    if (!selected(p)) continue;
     for (int f = 0; f < p.frames; ++f) {
       const std::string n = programCaseName(p, f);
       if (!cfg.only.empty() && !cfg.only.count(n)) continue;
@@ -255,7 +259,8 @@ void runPrograms(const ProgramConfig& cfg, const std::vector<ProgramSpec>& progr
       SideRun& s = *j.side;
       const std::string exe = findExe(cfg.dirs, j.exe);
       const std::string pdir = s.dir + "/" + p.name;
-      fs::create_directories(pdir, ec);
+      std::error_code wec;  // this worker's own
+      fs::create_directories(pdir, wec);
       std::vector<std::string> lost;
       std::string why;
       if (exe.empty()) {
@@ -290,7 +295,7 @@ void runPrograms(const ProgramConfig& cfg, const std::vector<ProgramSpec>& progr
         std::lock_guard<std::mutex> g(mu);
         if (!why.empty()) {
           s.crashed[n] = why;
-        } else if (!fs::exists(png, ec)) {
+        } else if (!fs::exists(png, wec)) {
           s.crashed[n] = "the program wrote no frame " + std::to_string(f);
         } else if (!pngToRgba(png, s.dir + "/" + n + ".rgba", &c.width, &c.height, &err)) {
           s.crashed[n] = err;
@@ -300,8 +305,8 @@ void runPrograms(const ProgramConfig& cfg, const std::vector<ProgramSpec>& progr
           // shows the picture before it).
           for (int k = f; k >= 0 && &s == &ours; --k) {
             const std::string edge = pdir + "/edge" + std::to_string(k) + ".bin";
-            if (!fs::exists(edge, ec)) continue;
-            fs::copy_file(edge, s.dir + "/" + n + ".edge", fs::copy_options::overwrite_existing, ec);
+            if (!fs::exists(edge, wec)) continue;
+            fs::copy_file(edge, s.dir + "/" + n + ".edge", fs::copy_options::overwrite_existing, wec);
             break;
           }
         }

@@ -3,7 +3,8 @@
 # the same GLUT sources on Debian's OSMesa + libGLU), against the reference too (demo_NAME_ref),
 # for the conformance runner's program mode (conformance/programs/programs.txt).
 #   demo_NAME_headless (ctest, label glut): two headless frames, checked by demo_check_frames.
-if(NOT TARGET gl_compat_glut)
+# Not in the lean (sanitizer) tree: it builds the library, unit tests and our conformance side only.
+if(NOT TARGET gl_compat_glut OR GL_COMPAT_LEAN)
   return()
 endif()
 

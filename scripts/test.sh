@@ -2,7 +2,8 @@
 # scripts/test.sh — every test, the way CI runs it (.ci/run):
 #   1. scripts/deps.sh test (installs the missing Debian packages, including the reference OSMesa);
 #   2. Release build in build/ (Ninja) and its whole CTest suite: unit, conformance (against
-#      Debian's OSMesa llvmpipe), install, headers, bench smoke;
+#      Debian's OSMesa llvmpipe; with the GLUT demos' frames, conformance/programs/programs.txt),
+#      install, headers, bench smoke;
 #   3. lean sanitizer build in build-asan/ (ASan + UBSan, RelWithDebInfo: library, unit tests, our
 #      conformance side) and its CTest suite: unit, conformance_ours_sanitized, headers.
 # Every step runs even if an earlier one failed (a tree whose build failed skips its tests); the
