@@ -312,3 +312,21 @@ CONF_CASE(draw_pixels_display_list, "drawpixels dlist", 64, 32) {
   glDrawPixels(8, 6, GL_RGBA, GL_UNSIGNED_BYTE, img);  // immediate: the default unpack state
   glDeleteLists(list, 1);
 }
+
+// Fractional and mixed zooms (0.5, 1.5, 2.5, −0.75, 0.3): exact ties of the nearest-pixel rule
+// occur here, where llvmpipe's plane interpolation may pick the neighbouring image pixel
+// (/work/briefs/pixels_findings.md §3.3, not settled): this case measures how many pixels differ.
+CONF_CASE(draw_pixels_zoom_fractional, "drawpixels", 96, 64) {
+  conf::pixelOrtho(96, 64);
+  static unsigned char img[9 * 7 * 4];
+  makeImage(img, 9, 7, 7);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const float zooms[][2] = {{0.5f, 0.5f}, {1.5f, 1.5f}, {2.5f, 1}, {-0.75f, 2}, {0.3f, 3}, {1.25f, -1.5f}};
+  const float at[][2] = {{1, 1}, {10, 1}, {26, 1}, {60, 1}, {70, 1}, {80, 60}};
+  for (int i = 0; i < 6; ++i) {
+    glPixelZoom(zooms[i][0], zooms[i][1]);
+    glRasterPos2f(at[i][0], at[i][1]);
+    glDrawPixels(9, 7, GL_RGBA, GL_UNSIGNED_BYTE, img);
+  }
+  glPixelZoom(1, 1);
+}

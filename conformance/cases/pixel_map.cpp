@@ -156,3 +156,44 @@ CONF_CASE(pixel_map_color_draw, "drawpixels copypixels pixel-map", 80, 40) {
   glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
   recErr("err");
 }
+
+// MAP_COLOR on glReadPixels: every component through its map, map[round(clamp(c)·(size − 1))],
+// after scale and bias (the reference's software read path).
+CONF_CASE(pixel_map_color_read, "readpixels pixel-map", 16, 4) {
+  conf::pixelOrtho(16, 4);
+  glBegin(GL_QUADS);
+  glColor4f(0, 0, 0, 0);
+  glVertex2i(0, 0);
+  glColor4f(1, 0.5f, 0.25f, 1);
+  glVertex2i(16, 0);
+  glColor4f(0.5f, 1, 0, 0.5f);
+  glVertex2i(16, 4);
+  glColor4f(0.2f, 0.7f, 1, 0.1f);
+  glVertex2i(0, 4);
+  glEnd();
+  const GLfloat r[1] = {0.5f}, g[2] = {0.25f, 1}, b[5] = {0, 0.1f, 0.4f, 0.9f, 0.3f}, a[4] = {1, 0.6f, 0.3f, 0};
+  glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 1, r);
+  glPixelMapfv(GL_PIXEL_MAP_G_TO_G, 2, g);
+  glPixelMapfv(GL_PIXEL_MAP_B_TO_B, 5, b);
+  glPixelMapfv(GL_PIXEL_MAP_A_TO_A, 4, a);
+  glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+  GLubyte px[16 * 4 * 4];
+  glReadPixels(0, 0, 16, 4, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  GLfloat fx[4 * 4];
+  glPixelTransferf(GL_GREEN_SCALE, 0.5f);
+  glReadPixels(3, 1, 4, 1, GL_RGBA, GL_FLOAT, fx);
+  glPixelTransferf(GL_GREEN_SCALE, 1);
+  glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+  for (int i = 0; i < 16 * 4; i += 5)
+    for (int c = 0; c < 4; ++c) {
+      char k[24];
+      std::snprintf(k, sizeof k, "px%d_%d", i, c);
+      rec(k, px[i * 4 + c]);
+    }
+  for (int i = 0; i < 16; ++i) {
+    char k[16];
+    std::snprintf(k, sizeof k, "f%d", i);
+    rec(k, fx[i]);
+  }
+  recErr("err");
+}

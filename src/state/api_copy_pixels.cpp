@@ -10,6 +10,7 @@
 
 #include "state/Context.h"
 #include "state/DrawPixels.h"
+#include "state/SelectFeedback.h"
 
 using namespace gl_compat;
 
@@ -67,7 +68,10 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   }
   if (kind == PixelKind::Depth && !ctx->fb.depthBits) return ctx->recordError(GL_INVALID_OPERATION);
   if (kind == PixelKind::Stencil && !ctx->fb.stencilBits) return ctx->recordError(GL_INVALID_OPERATION);
-  if (!ctx->rasterPos.valid || width == 0 || height == 0) return;
+  if (!ctx->rasterPos.valid) return;
+  // Feedback reports a COPY_PIXEL_TOKEN with the raster position; selection draws nothing.
+  if (ctx->renderMode == GL_FEEDBACK) return selectFeedbackOf(*ctx).rasterPosToken(GL_COPY_PIXEL_TOKEN, ctx->rasterPos);
+  if (ctx->renderMode != GL_RENDER || width == 0 || height == 0) return;
   const FramebufferPixels src(ctx->fb, x, y, width, height, kind);
   drawPixelSource(*ctx, src);
 }

@@ -12,6 +12,7 @@
 
 #include "state/Context.h"
 #include "state/DrawPixels.h"
+#include "state/SelectFeedback.h"
 #include "texture/TextureFormat.h"
 #include "texture/Unpack.h"
 
@@ -190,7 +191,11 @@ GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format,
   if (const GLenum e = drawPixelsFormatError(*ctx, format, type); e != GL_NO_ERROR) return ctx->recordError(e);
   // An invalid raster position draws nothing (§3.6.4); nor does a null image (no buffer object
   // can be bound for unpacking in GL 1.5 without PBOs: nothing to read).
-  if (!ctx->rasterPos.valid || !pixels || width == 0 || height == 0) return;
+  if (!ctx->rasterPos.valid) return;
+  // Feedback reports a DRAW_PIXEL_TOKEN with the raster position; selection draws nothing
+  // (§5.2-5.3, as the reference).
+  if (ctx->renderMode == GL_FEEDBACK) return selectFeedbackOf(*ctx).rasterPosToken(GL_DRAW_PIXEL_TOKEN, ctx->rasterPos);
+  if (ctx->renderMode != GL_RENDER || !pixels || width == 0 || height == 0) return;
   const ClientPixels src(ctx->st.unpack, width, height, format, type, pixels);
   drawPixelSource(*ctx, src);
 }

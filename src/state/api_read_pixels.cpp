@@ -2,7 +2,7 @@
 // type of GL 1.5 (the packed GL 1.2 types included), depth and stencil, under the pack modes
 // (alignment, row length, skips, byte swapping) and the pixel transfer scale and bias. Only the
 // part of the rectangle inside the framebuffer is written (§4.3.2 leaves the rest undefined;
-// the reference leaves it untouched too).
+// the reference leaves it untouched too). MAP_COLOR looks colours up in the R/G/B/A maps.
 //
 // Colour conversions are the reference's (probed on Mesa 22.3.6, conformance/cases/readpixels.cpp):
 //  - RGBA-like formats, identity transfer: from the unorm8 buffer by Mesa's integer rules —
@@ -228,8 +228,13 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   int ch[4] = {0, 0, 0, 0};
   formatChannels(format, ch);
   const bool luminance = format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA;
+  // MAP_COLOR applies to reads too (probed on the reference: an R_TO_R map of one entry 0.5 reads
+  // 128 whatever the colour), with the spec's rule map[round(clamp(c) · (size − 1))] on all four
+  // components (§3.6.5, §4.3.2), after scale and bias.
+  const PixelModeState& pm = ctx->st.pixelMode;
+  const bool mapColor = pm.mapColor != GL_FALSE;
   const bool floatPath = format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX &&
-                         (luminance || !transfer.colorIdentity());
+                         (luminance || !transfer.colorIdentity() || mapColor);
   // Pixels outside the framebuffer are not written (§4.3.2: their values are undefined).
   const int xa = std::max(x, 0), xb = int(std::min<long long>((long long)x + width, fb.width));
   const int ya = std::max(y, 0), yb = int(std::min<long long>((long long)y + height, fb.height));
@@ -255,6 +260,11 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
         // Luminance formats clamp every component first (the reference clamps the span before
         // it sums R + G + B), FLOAT included.
         auto clamp01 = [](float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; };
+        if (mapColor)
+          for (int k = 0; k < 4; ++k) {
+            const PixelMapTable& m = ctx->st.pixelMaps.maps[kMapRtoR + k];
+            f[k] = m.v[std::clamp(int(std::nearbyint(clamp01(f[k]) * float(m.size - 1))), 0, m.size - 1)];
+          }
         if (luminance)
           for (int k = 0; k < 4; ++k) f[k] = clamp01(f[k]);
         f[4] = clamp01(f[0] + f[1] + f[2]);

@@ -274,7 +274,7 @@ TEST_F(PixelRect, QueriesAndPixelModeBit) {
   glGetIntegerv(GL_INDEX_SHIFT, &v);
   EXPECT_EQ(v, -3);
   glGetIntegerv(GL_PIXEL_MAP_B_TO_B_SIZE, &v);
-  EXPECT_EQ(v, 2);
+  EXPECT_EQ(v, 1);  // the maps are not PIXEL_MODE_BIT state on the reference: the pop keeps them
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
