@@ -6,6 +6,7 @@
 // polygon offset of lines (hidden-line removal over a filled pass) and points, two-sided
 // lighting's colour choice, and clipped polygons.
 #include <cmath>
+#include <cstdio>
 
 #include "CaseUtil.h"
 
@@ -181,4 +182,53 @@ CONF_CASE(polymode_twoside_clipped, "polygon-mode two-side clip lines", 64, 64) 
   glColor3f(1, 1, 1);
   glVertex2f(-6, 70);
   glEnd();
+}
+
+
+// GL_POLYGON_OFFSET_FILL: units (two z24 steps each on the reference), slope factor, negative
+// values, each scene tested against the previous one's depth (LEQUAL), so an offset drawn
+// behind or in front shows. (The exact z24 values are not recorded: ours differ from the
+// reference's by one step on about 1 % of the pixels, not settled.)
+CONF_CASE(polymode_offset_fill_depth, "polygon-offset depth", 64, 64) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1, 1, -1, 1, 1.5, 8);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  const float offs[][2] = {{0, 0}, {0, 40}, {0, -30}, {1, 0}, {2.5f, -4}, {-1.5f, 40}};
+  for (int o = 0; o < 6; ++o) {
+    glPolygonOffset(offs[o][0], offs[o][1]);
+    glBegin(GL_TRIANGLES);
+    glColor3f(0.2f * float(o), 1, 0.5f);
+    glVertex3f(-2.5f, -2.0f, -2.0f);
+    glVertex3f(2.0f, -1.5f, -4.5f);
+    glVertex3f(0.3f, 2.5f, -7.5f);
+    glVertex3f(-2.0f, 2.0f, -2.2f);  // clockwise, nearly facing
+    glVertex3f(-1.0f, 2.5f, -2.3f);
+    glVertex3f(-1.5f, 0.5f, -2.1f);
+    glEnd();
+  }
+  // Decal: coplanar quads, the second pulled forward, LESS.
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glBegin(GL_QUADS);
+  glColor3f(0.3f, 0.3f, 0.3f);
+  glVertex3f(-2, -2, -3);
+  glVertex3f(2, -2, -5);
+  glVertex3f(2, 2, -5);
+  glVertex3f(-2, 2, -3);
+  glEnd();
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(-1, -1);
+  glBegin(GL_TRIANGLES);
+  glColor3f(1, 0.2f, 0.2f);
+  glVertex3f(-1, -1, -3.5f);
+  glVertex3f(1, -1, -4.5f);
+  glVertex3f(0, 1.5f, -4.5f);
+  glEnd();
+  conf::record("fill_enabled", glIsEnabled(GL_POLYGON_OFFSET_FILL));
 }

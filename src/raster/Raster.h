@@ -43,6 +43,11 @@ struct RasterState {
   // through a core that counts LocalStats::samplesPassed into `totals` (no binning, no fused
   // core), so the count is exact whatever the thread count.
   bool countSamples = false;
+  // GL_POLYGON_OFFSET_FILL (GL 1.5 §3.5.5) for the filled triangles of a draw: the depth plane
+  // moves by factor·max(|dz/dx|, |dz/dy|) + units·2/(2^24 − 1) (probed on the reference: two
+  // steps of z24 per unit), clamped per fragment. Lines and points are not offset by it.
+  bool fillOffset = false;
+  float offsetFactor = 0.0f, offsetUnits = 0.0f;
   GLCompatTriangleHook hook = nullptr;
   void* hookUser = nullptr;
   // GL_SELECT / GL_FEEDBACK render mode: primitives go here instead of being rasterized

@@ -204,6 +204,8 @@ inline CoreFn selectCore(const RasterKey& k, bool forceGeneric) {
   return &coreGeneric;
 }
 
+void offsetDepthPlane(const RasterState& rs, Plane& z);  // defined with rasterQuad below
+
 inline int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 // Plane through three values at the (unsnapped) vertex positions, evaluated at pixel centres.
@@ -402,6 +404,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
     const FloatSetup fs(a, b, v2);
     s.yFlip = fbHeight - 1;
     s.z = fs.plane(a.z, b.z, v2.z);
+    if (rs.fillOffset) offsetDepthPlane(rs, s.z);  // polygon offset (after rasterQuad below)
     if (key.perspective) s.oow = fs.plane(a.oow, b.oow, v2.oow);
     if (key.perspective && key.smooth) {
       for (int c = 0; c < 4; ++c)
@@ -438,6 +441,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
   double det = (px[1] - px[0]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[1] - py[0]);
   if (det == 0.0) det = 1e-30;  // snapped area is non-zero: keep planes finite
   s.z = makePlane(px, py, det, v0.z, v1.z, v2.z);
+  if (rs.fillOffset) offsetDepthPlane(rs, s.z);
   key.perspective = interpolates && !(v0.oow == v1.oow && v1.oow == v2.oow);
   if (key.perspective) s.oow = makePlane(px, py, det, v0.oow, v1.oow, v2.oow);
   if (key.smooth) {
@@ -485,6 +489,17 @@ extern "C" GLAPI void GLAPIENTRY gl_compatSetTriangleHook(GLCompatTriangleHook h
 // centre on the shared diagonal goes to exactly one of them, so the pair covers what the quad
 // covers), and the planes are used as given.
 namespace gl_compat {
+
+// Polygon offset of a filled triangle's depth plane (RasterState::fillOffset): the slope from the
+// plane itself, the unit 2/(2^24 - 1) (the reference's: two z24 steps per unit, probed), the
+// result clamped per fragment where depth is converted.
+namespace {
+void offsetDepthPlane(const RasterState& rs, Plane& z) {
+  const float m = std::max(std::fabs(z.dx), std::fabs(z.dy));
+  z.c += float(double(rs.offsetUnits) * (2.0 / 16777215.0)) + m * rs.offsetFactor;
+}
+
+}  // namespace
 
 void rasterQuad(const RasterState& rs, const QuadSetup& q) {
   const bool lp = rs.key.llvmpipeNumerics;

@@ -148,7 +148,7 @@ void Context::validate() {
   vs.vpScale[2] = (f - n) * 0.5f;
   vs.vpOffset[2] = (n + f) * 0.5f;
   vs.flat = st.shadeModel == GL_FLAT;
-  buildLinePointParams(st, vs);  // api_lines_points.cpp
+  buildLinePointParams(st, vs, rasterState);  // api_lines_points.cpp
 
   RasterState& rs = rasterState;
   RasterKey key{};

@@ -89,9 +89,10 @@ void moveLinePointAttribs(LinePointState& s, LinePointState& snap, GLbitfield ma
 class Context;
 struct GLState;
 struct VertexState;
+struct RasterState;
 // The validated line, point and polygon-mode state a draw uses (raster/LineSetup.h,
-// raster/PointSetup.h, VertexState::unfilled).
-void buildLinePointParams(GLState& st, VertexState& vs);
+// raster/PointSetup.h, VertexState::unfilled, RasterState::fillOffset).
+void buildLinePointParams(GLState& st, VertexState& vs, RasterState& rs);
 // glGet of this state (api_lines_points.cpp): false if pname is not one of it. kind 1 Bool, 2
 // Float, else Int; n values in v.
 bool linePointQuery(Context& c, GLenum pname, double* v, int* n, int* kind);

@@ -68,7 +68,7 @@ GLboolean* linePointCapability(Context& c, GLenum cap) {
   }
 }
 
-void buildLinePointParams(GLState& st, VertexState& vs) {
+void buildLinePointParams(GLState& st, VertexState& vs, RasterState& rs) {
   LinePointState& s = st.lp;
   LineParams& line = vs.line;
   PointParams& point = vs.point;
@@ -94,6 +94,9 @@ void buildLinePointParams(GLState& st, VertexState& vs) {
   u.offsetPoint = s.offsetPoint != GL_FALSE;
   u.factor = s.offsetFactor;
   u.units = s.offsetUnits;
+  rs.fillOffset = s.offsetFill != GL_FALSE;
+  rs.offsetFactor = s.offsetFactor;
+  rs.offsetUnits = s.offsetUnits;
 }
 
 }  // namespace gl_compat

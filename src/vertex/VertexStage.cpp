@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "raster/Numeric.h"
+#include "raster/PrimitiveSink.h"
 
 namespace gl_compat {
 namespace {
@@ -263,7 +264,27 @@ struct Assembler {
   // of it is drawn, past the viewport too (findings §8).
   void point(size_t i) {
     if (outMask[i]) return;
-    rasterPoint(rs, vs.point, toWindow(verts[i]), verts[i].pointSize);
+    pointOut(toWindow(verts[i]), verts[i].pointSize);
+  }
+
+  // A point or a segment to the rasterizer, or in selection and feedback (rs.sink, §5.2-5.3)
+  // to the sink: a segment whole, before stipple, as the reference's feedback reports it, and
+  // GL_LINE_RESET_TOKEN only for the first edge of a polygon in LINE mode (probed: segments of
+  // GL_LINES, strips and loops are all LINE_TOKENs, stippled or not).
+  void pointOut(const WinVertex& w, float size) {
+    if (rs.sink) {
+      const WinVertex* v[1] = {&w};
+      return rs.sink->primitive(1, v, false);
+    }
+    rasterPoint(rs, vs.point, w, size);
+  }
+  void segment(const WinVertex& a, const WinVertex& b, const float* flat, const float* flatSpec, bool reset,
+               bool polygonEdge) {
+    if (rs.sink) {
+      const WinVertex* v[2] = {&a, &b};
+      return rs.sink->primitive(2, v, reset && polygonEdge);
+    }
+    rasterLineStippled(rs, vs.line, a, b, flat, flatSpec, reset);
   }
 
   // One segment i0 -> i1 (i1 provokes, §2.13.7 table 2.12), clipped as the reference's draw
@@ -278,7 +299,7 @@ struct Assembler {
     const float* flat = verts[i1].color;
     const float* flatSpec = verts[i1].spec;
     if (!(m0 | m1)) {
-      rasterLineStippled(rs, vs.line, toWindow(verts[i0]), toWindow(verts[i1]), flat, flatSpec, reset);
+      segment(toWindow(verts[i0]), toWindow(verts[i1]), flat, flatSpec, reset, false);
       return;
     }
     const ClipVertex &v0 = verts[i0], &v1 = verts[i1];
@@ -295,7 +316,7 @@ struct Assembler {
     else a = v0;
     if (m1) lerp(b, t1, v1, v0);
     else b = v1;
-    rasterLineStippled(rs, vs.line, toWindow(a), toWindow(b), flat, flatSpec, reset);
+    segment(toWindow(a), toWindow(b), flat, flatSpec, reset, false);
   }
 
   // ---- glPolygonMode LINE / POINT: the reference's unfilled stage (findings §7), after
@@ -416,7 +437,7 @@ struct Assembler {
       bool first = reset;
       for (const int e : kOrder) {
         if (!((ef >> e) & 1u)) continue;
-        rasterLineStippled(rs, vs.line, w[e], w[(e + 1) % 3], flat, flatSpec, first);
+        segment(w[e], w[(e + 1) % 3], flat, flatSpec, first, true);
         first = false;
       }
       return;
@@ -429,7 +450,7 @@ struct Assembler {
         if (vs.colorSum)
           for (int k = 0; k < 3; ++k) p.spec[k] = flatSpec[k];
       }
-      rasterPoint(rs, vs.point, p, c[i]->pointSize);
+      pointOut(p, c[i]->pointSize);
     }
   }
 

@@ -174,6 +174,27 @@ TEST_P(LinesPoints, PolygonStippleRoundTrip) {
   EXPECT_EQ(back[1], 0x64);  // m[1] = 0x26 reversed
 }
 
+// In a display list the pattern is unpacked at compile time (§5.4): the unpack modes of the
+// glCallList moment do not matter.
+TEST_P(LinesPoints, PolygonStippleInDisplayList) {
+  GLubyte m[128], back[128];
+  for (int i = 0; i < 128; ++i) m[i] = GLubyte(i * 11 + 3);
+  glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glPolygonStipple(m);
+  glEndList();
+  glGetPolygonStipple(back);
+  EXPECT_EQ(back[0], 0xFF);  // compiled, not executed
+  glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+  glCallList(list);
+  glPixelStorei(GL_PACK_LSB_FIRST, GL_TRUE);
+  glGetPolygonStipple(back);  // packed as it was unpacked: the original bytes
+  for (int i = 0; i < 128; ++i) ASSERT_EQ(back[i], m[i]) << i;
+  glDeleteLists(list, 1);
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
 // Horizontal line through pixel centres: the first pixel is drawn, the last is not; reversed,
 // the other way round (findings §1.2).
 TEST_P(LinesPoints, HorizontalEndsFollowTheDiamondRule) {
@@ -281,6 +302,34 @@ TEST_P(LinesPoints, BadInputDrawsNothingAndStaysInside) {
   glEnd();
   EXPECT_TRUE(ctx_.guardsIntact());
   EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
+// glPolygonMode LINE: a quad's outline only (its v1-v3 diagonal is never drawn), POINT: its
+// corners; culling still applies to the face.
+TEST_P(LinesPoints, PolygonModeLineAndPoint) {
+  glColor3f(1, 1, 1);
+  auto quad = [] {
+    glBegin(GL_QUADS);
+    glVertex2f(5.5f, 5.5f);
+    glVertex2f(15.5f, 5.5f);
+    glVertex2f(15.5f, 15.5f);
+    glVertex2f(5.5f, 15.5f);
+    glEnd();
+  };
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  quad();
+  EXPECT_EQ(lit(), 40);
+  EXPECT_EQ(row(10)[10], '.');
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+  quad();
+  EXPECT_EQ(lit(), 4);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_CULL_FACE);  // the quad is front-facing: culled
+  glCullFace(GL_FRONT);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  quad();
+  EXPECT_EQ(lit(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Profiles, LinesPoints, gltest::kProfiles, gltest::profileName);
