@@ -10,6 +10,7 @@
 #include "raster/PixelRect.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "raster/FragmentPipeline.h"
@@ -42,8 +43,29 @@ void shadePixelRect(const RasterState& rs, const PixelRect& r) {
   }
   for (int c = 0; c < 4; ++c) s.flat[c] = r.color[c];
 
-  const fragment::DynamicKey dk{key};
   LocalStats st;
+  // Nothing between the colour and its store (no texture, fragment stage, depth test or mask):
+  // the pipeline would only convert and write, so do that directly — the same bits as
+  // lanes::packUnorm8 (round half to even of clamp01(v)·255, NaN → 0). Photos take this path.
+  if (key.texUnits == 0 && key.fragOps == 0 && key.depthFunc == DepthFunc::Off && key.colorWrite == 0xF) {
+    auto unorm8 = [](float v) { return uint32_t(std::nearbyint(fragment::clamp01f(v) * 255.0f)); };
+    auto pack = [&](const float* c) { return unorm8(c[0]) | unorm8(c[1]) << 8 | unorm8(c[2]) << 16 | unorm8(c[3]) << 24; };
+    const uint32_t flat = pack(r.color);
+    for (int y = y0; y < y1; ++y) {
+      uint32_t* row = fb.color.data() + size_t(y) * size_t(fb.width);
+      const size_t srcRow = size_t(r.srcRow[y - r.y0]) * size_t(r.imageWidth);
+      for (int x = x0; x < x1; ++x)
+        row[x] = r.rgba ? pack(r.rgba + 4 * (srcRow + size_t(r.srcCol[x - r.x0]))) : flat;
+    }
+    const uint64_t n = uint64_t(x1 - x0) * uint64_t(y1 - y0);
+    st.fragments = st.written = st.samplesPassed = n;
+    st.addTo(*rs.stats);
+    rs.totals.fragments += n;
+    rs.totals.written += n;
+    rs.totals.samplesPassed += n;
+    return;
+  }
+  const fragment::DynamicKey dk{key};
   for (int qy = y0 & ~1; qy < y1; qy += 2) {
     for (int qx = x0 & ~1; qx < x1; qx += 2) {
       unsigned live = 0;

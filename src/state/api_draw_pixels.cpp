@@ -7,6 +7,7 @@
 // (ALPHA is (0, 0, 0, A), LUMINANCE (L, L, L, 1), RED (R, 0, 0, 1) ...).
 #include <GL/glext.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -109,6 +110,13 @@ class ClientPixels final : public PixelSource {
         const uint32_t max = (1u << bits) - 1u, x = (e >> pl_.f[k].shift) & max;
         comp[k] = bits <= 8 ? float(unormToUnorm(x, bits, 8)) / 255.0f : float(x) / float(max);
       }
+    } else if (type_ == GL_UNSIGNED_BYTE) {  // the common case (photos): one table lookup
+      static const auto kUnorm8 = [] {
+        std::array<float, 256> t{};
+        for (int i = 0; i < 256; ++i) t[size_t(i)] = float(i) / 255.0f;
+        return t;
+      }();
+      for (int k = 0; k < n_; ++k) comp[k] = kUnorm8[p[k]];
     } else {
       for (int k = 0; k < n_; ++k) comp[k] = normalised(type_, loadElement(p + size_t(k) * size_t(elemBytes_), elemBytes_, swap_));
     }

@@ -208,6 +208,25 @@ TEST_F(PixelRect, MapColorLooksUpRedAndGreen) {
   EXPECT_EQ(gltest::channel(at(px, 0, 0), 1), 0);    // G_TO_G default: one entry, 0
 }
 
+// Colour indices (§3.6.5): INDEX_SHIFT/OFFSET, then I_TO_R/G/B/A with the index masked to the
+// map size (not probed on the reference; the spec's rule).
+TEST_F(PixelRect, ColorIndexImagesGoThroughTheIndexMaps) {
+  const float r[2] = {0.2f, 1}, g[2] = {0, 0.6f}, a[1] = {1};
+  glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 2, r);
+  glPixelMapfv(GL_PIXEL_MAP_I_TO_G, 2, g);
+  glPixelMapfv(GL_PIXEL_MAP_I_TO_A, 1, a);
+  const uint8_t idx[3] = {0, 1, 2};
+  glPixelTransferi(GL_INDEX_OFFSET, 1);
+  glRasterPos2i(0, 0);
+  glDrawPixels(3, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, idx);
+  glPixelTransferi(GL_INDEX_OFFSET, 0);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  const auto px = ctx.read();
+  EXPECT_EQ(at(px, 0, 0), gltest::rgba(255, 153, 0, 255));  // index 1
+  EXPECT_EQ(at(px, 1, 0), gltest::rgba(51, 0, 0, 255));     // index 2 & 1 = 0
+  EXPECT_EQ(at(px, 2, 0), gltest::rgba(255, 153, 0, 255));  // index 3 & 1 = 1
+}
+
 TEST_F(PixelRect, PixelMapLimitsAndConversions) {
   GLint v = 0;
   glGetIntegerv(GL_MAX_PIXEL_MAP_TABLE, &v);
