@@ -269,6 +269,7 @@ bool Mesh::splitCrossings() {
     return best;
   };
   std::vector<Piece> active;  // bottom to top along the sweep line
+  std::set<std::pair<size_t, size_t>> crossed;
   bool failed = false;
   // Tests two neighbouring pieces for a proper crossing beyond the current event.
   auto check = [&](size_t i, size_t j, int event) {
@@ -280,6 +281,9 @@ bool Mesh::splitCrossings() {
     const double d3 = orient(u0, u1, w0), d4 = orient(u0, u1, w1);
     if (!((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0))) return;
     if (!((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return;
+    // Two straight edges cross once: rounding must not make their pieces cross again (which
+    // could go on without end on degenerate input).
+    if (!crossed.insert({std::min(U.seg, W.seg), std::max(U.seg, W.seg)}).second) return;
     const double f = d1 / (d1 - d2);
     MeshVertex p{};
     p.s = std::clamp(u0.s + f * (u1.s - u0.s), std::max(std::min(u0.s, u1.s), std::min(w0.s, w1.s)),

@@ -41,6 +41,8 @@ file(GLOB GLU_TESS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/glu/GluTe
 add_executable(glu_tess_trace_ours ${CMAKE_CURRENT_SOURCE_DIR}/TessTrace.cpp ${GLU_TESS_SOURCES})
 target_include_directories(glu_tess_trace_ours PRIVATE ${PROJECT_SOURCE_DIR}/include/gl_compat ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(glu_tess_trace_ours PRIVATE ${GL_COMPAT_WARNINGS})
+add_test(NAME glu_tess_bad_input COMMAND glu_tess_trace_ours --fuzz 20000)
+set_tests_properties(glu_tess_bad_input PROPERTIES LABELS unit TIMEOUT 300)
 if(GL_COMPAT_REF_GLU AND NOT GL_COMPAT_SANITIZE)
   add_executable(glu_tess_trace_ref ${CMAKE_CURRENT_SOURCE_DIR}/TessTrace.cpp)
   target_link_libraries(glu_tess_trace_ref PRIVATE ${GL_COMPAT_REF_GLU})

@@ -2,11 +2,12 @@
 // with our src/glu/GluTess*.cpp and with -lGLU alone; each build runs ~40 polygons (convex,
 // concave, holes, nested holes, self-intersecting bow-tie and pentagram under every winding rule,
 // coincident and collinear vertices, 3D planes, normals, boundary-only, edge flags, the GLU 1.1
-// API, calls out of order, bad properties) and records every callback. Triangles may differ
+// API, calls out of order, bad properties, ~100 random self-intersecting polygons) and records
+// every callback. Triangles may differ
 // (the algorithms differ), so `--compare ours ref` compares what must be equal:
 //  - the errors reported, in order, and which primitive types appear where GLU fixes them
 //    (GL_TRIANGLES only with an edge-flag callback, GL_LINE_LOOP in boundary-only mode);
-//  - the covered region: 512x512 sample points at irrational offsets over the polygon's box are
+//  - the covered region: 512x512 sample points (192x192 for the random polygons) at irrational offsets over the polygon's box are
 //    covered (by any triangle) in both or in neither, no triangle of ours overlaps another (each
 //    point covered at most once) and the covered areas agree to 1e-9;
 //  - triangle orientation: the set of signs of the triangles' areas about the normal;
@@ -351,6 +352,29 @@ void runCases() {
     gluTessEndPolygon(t);
     gluDeleteTess(t);
   }
+  // Random self-intersecting polygons (a fixed LCG): single contours, several contours, and
+  // boundary-only, under every rule.
+  unsigned seed = 12345;
+  auto rnd = [&seed]() {
+    seed = seed * 1103515245u + 12345u;
+    return double((seed >> 8) & 0xffff) / 65536.0 * 10.0 + double((seed >> 4) & 15) / 7919.0;
+  };
+  for (int k = 0; k < 8; ++k) {
+    Contour c;
+    const int n = 5 + k;
+    for (int i = 0; i < n; ++i) c.push_back({rnd(), rnd()});
+    everyRule("random_single_" + std::to_string(k), {c}, o);
+  }
+  for (int k = 0; k < 6; ++k) {
+    std::vector<Contour> cs(3);
+    for (Contour& c : cs)
+      for (int i = 0; i < 4 + k % 3; ++i) c.push_back({rnd(), rnd()});
+    everyRule("random_multi_" + std::to_string(k), cs, o);
+    Options b = o;
+    b.boundary = true;
+    b.rule = GLU_TESS_WINDING_NONZERO;
+    tessellate("boundary_random_multi_" + std::to_string(k), cs, b);
+  }
   tessellate("coord_too_large", {{{1e151, 0}, {1e150, 1e150}, {0, 1e150}, {-3e160, -1}}}, o);
 }
 
@@ -540,7 +564,7 @@ int compare(const char* oursPath, const char* refPath) {
       if (std::fabs(areaO - areaR) > 1e-9 * std::max(1.0, areaR)) why.push_back("covered areas differ");
       if (signsO != signsR) why.push_back("triangle orientations differ");
       if (!to.empty() || !tr.empty()) {
-        constexpr int N = 512;
+        const int N = name.find("random") != std::string::npos ? 192 : 512;
         int mismatches = 0, overlaps = 0;
         for (int j = 0; j < N; ++j)
           for (int i = 0; i < N; ++i) {
@@ -601,10 +625,80 @@ int compare(const char* oursPath, const char* refPath) {
   return failures ? 1 : 0;
 }
 
+// ---------------------------------------------------------------- bad input
+
+void GLAPIENTRY quietVertex(void* d) {
+  if (d) pool.front().c[0] += 0 * static_cast<const Vtx*>(d)->c[0];  // reads the vertex
+}
+void GLAPIENTRY quietCombine(GLdouble c[3], void*[4], GLfloat[4], void** result) {
+  pool.push_back(Vtx{{c[0], c[1], c[2]}});
+  *result = &pool.back();
+}
+void GLAPIENTRY quiet() {}
+void GLAPIENTRY quietEnum(GLenum) {}
+void GLAPIENTRY quietFlag(GLboolean) {}
+
+// `--fuzz N`: N random polygons of degenerate input — vertices on small integer grids (coincident
+// points, collinear overlapping edges, crossings at vertices), nearly collinear points, and
+// extreme values (±1e150, 1e-300, NaN, infinities) — with random rules, modes, normals and
+// callbacks. Passing means finishing: no crash, hang or (under the sanitizer build) bad access.
+int fuzz(int iterations) {
+  unsigned seed = 7;
+  auto r = [&seed]() {
+    seed = seed * 1664525u + 1013904223u;
+    return seed >> 8;
+  };
+  pool.push_back(Vtx{{0, 0, 0}});
+  long polygons = 0;
+  for (int it = 0; it < iterations; ++it) {
+    GLUtesselator* t = gluNewTess();
+    gluTessCallback(t, GLU_TESS_BEGIN, fn(&quietEnum));
+    gluTessCallback(t, GLU_TESS_VERTEX, fn(&quietVertex));
+    gluTessCallback(t, GLU_TESS_END, fn(&quiet));
+    gluTessCallback(t, GLU_TESS_ERROR, fn(&quietEnum));
+    if (r() % 4) gluTessCallback(t, GLU_TESS_COMBINE, fn(&quietCombine));
+    if (r() % 3 == 0) gluTessCallback(t, GLU_TESS_EDGE_FLAG, fn(&quietFlag));
+    gluTessProperty(t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ODD + r() % 5);
+    gluTessProperty(t, GLU_TESS_BOUNDARY_ONLY, r() % 4 == 0);
+    if (r() % 5 == 0) gluTessNormal(t, int(r() % 3) - 1, int(r() % 3) - 1, int(r() % 3) - 1);
+    const unsigned mode = r() % 4, grid = 2 + r() % 6;
+    gluTessBeginPolygon(t, nullptr);
+    const unsigned contours = 1 + r() % 4;
+    for (unsigned c = 0; c < contours; ++c) {
+      gluTessBeginContour(t);
+      const unsigned n = r() % 12;
+      for (unsigned i = 0; i < n; ++i) {
+        Vtx v{};
+        if (mode == 0) {
+          v = Vtx{{double(r() % grid), double(r() % grid), 0}};
+        } else if (mode == 1) {
+          v = Vtx{{(r() % 1000) / 100.0, (r() % 1000) / 100.0, (r() % grid) * 0.01}};
+        } else if (mode == 2) {
+          const double a = (r() % grid) * 0.7;
+          v = Vtx{{a, a * 2 + (r() % 2) * 1e-12, double(r() % 2)}};
+        } else {
+          const double k[] = {0, 1e150, -1e150, 1e-300, NAN, INFINITY, 3, 1e-9};
+          v = Vtx{{k[r() % 8], k[r() % 8], k[r() % 8]}};
+        }
+        pool.push_back(v);
+        gluTessVertex(t, pool.back().c, &pool.back());
+      }
+      gluTessEndContour(t);
+    }
+    gluTessEndPolygon(t);
+    gluDeleteTess(t);
+    ++polygons;
+    if (pool.size() > 100000) pool.resize(1);
+  }
+  std::printf("%ld degenerate polygons tessellated\n", polygons);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc == 4 && std::strcmp(argv[1], "--compare") == 0) return compare(argv[2], argv[3]);
+  if (argc == 3 && std::strcmp(argv[1], "--fuzz") == 0) return fuzz(std::atoi(argv[2]));
   if (argc > 1 && !(out = std::fopen(argv[1], "w"))) return 2;
   runCases();
   if (out != stdout) std::fclose(out);
