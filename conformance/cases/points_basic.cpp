@@ -150,3 +150,26 @@ CONF_CASE(points_sprite_coverage, "points primitives", 64, 32) {
   }
   conf::record("sprite_enabled", glIsEnabled(GL_POINT_SPRITE));
 }
+
+// GL_POINT_SMOOTH (findings §6.2): a disc; opaque it is hard-edged (alpha 255), with alpha < 1
+// the inner part is brighter; blended and not.
+CONF_CASE(points_smooth_discs, "points primitives blend", 96, 48) {
+  conf::pixelOrtho(96, 48);
+  glEnable(GL_POINT_SMOOTH);
+  const float sizes[] = {1.0f, 2.0f, 3.0f, 4.0f, 5.5f, 7.0f, 9.3f, 12.0f};
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass) {
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    }
+    for (int i = 0; i < 8; ++i) {
+      glPointSize(sizes[i]);
+      glBegin(GL_POINTS);
+      glColor4f(1, float(i) / 7.0f, 0.2f, 1.0f);
+      glVertex2f(6.0f + float(i) * 11.5f, 6.5f + float(pass) * 24.0f);
+      glColor4f(0.2f, 0.6f, 1.0f, 0.5f);
+      glVertex2f(6.3f + float(i) * 11.5f, 18.2f + float(pass) * 24.0f);
+      glEnd();
+    }
+  }
+}

@@ -15,6 +15,7 @@ struct PointParams {
   float sizeMin = 0.0f, sizeMax = 255.0f;  // POINT_SIZE_MIN/MAX: clamp even without attenuation
   bool attenuate = false;        // POINT_DISTANCE_ATTENUATION is not (1, 0, 0)
   float atten[3] = {1, 0, 0};
+  bool smooth = false;           // GL_POINT_SMOOTH (drawn by smoothPoint, PointSetup.cpp)
   bool sprite = false;           // GL_POINT_SPRITE
   uint8_t coordReplace = 0;      // bit u: unit u's COORD_REPLACE
   bool lowerLeft = false;        // POINT_SPRITE_COORD_ORIGIN LOWER_LEFT

@@ -83,6 +83,7 @@ void buildLinePointParams(GLState& st, VertexState& vs, RasterState& rs) {
   point.attenuate = !(s.distanceAttenuation[0] == 1.0f && s.distanceAttenuation[1] == 0.0f &&
                       s.distanceAttenuation[2] == 0.0f);
   for (int i = 0; i < 3; ++i) point.atten[i] = s.distanceAttenuation[i];
+  point.smooth = st.pointSmooth != GL_FALSE;
   point.sprite = s.pointSprite != GL_FALSE;
   point.coordReplace = s.coordReplace;
   point.lowerLeft = s.spriteOrigin == GL_LOWER_LEFT;
