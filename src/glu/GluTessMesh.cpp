@@ -321,6 +321,17 @@ bool Mesh::splitCrossings() {
       startingAt.emplace_back();
     }
     if (!before(event, id)) return;  // rounding put it behind the sweep: leave the edges whole
+    // Pieces lying on the same line as U or W (a contour edge drawn twice, overlapping collinear
+    // edges) split there too, or they would cross the new edges without a vertex.
+    const int ul = U.l, ur = U.r, wl = W.l, wr = W.r;
+    for (Piece& V : active) {
+      const bool onU = orient(verts[ul], verts[ur], verts[V.l]) == 0 && orient(verts[ul], verts[ur], verts[V.r]) == 0;
+      const bool onW = orient(verts[wl], verts[wr], verts[V.l]) == 0 && orient(verts[wl], verts[wr], verts[V.r]) == 0;
+      if ((onU || onW) && before(V.l, id) && before(id, V.r)) {
+        splits[V.seg].push_back(id);
+        V.r = id;
+      }
+    }
     splits[U.seg].push_back(id);
     splits[W.seg].push_back(id);
     U.r = id;

@@ -129,6 +129,8 @@ class EarClipper {
       const OutlinePoint& q = nodes[k].p;
       if (q.id == pa.id || q.id == pb.id || q.id == pc.id) continue;
       if (q.s < minS || q.s > maxS || q.t < minT || q.t > maxT) continue;
+      // Only a reflex point can block an ear: if a convex one lies inside, so does a reflex one.
+      if (cross(nodes[nodes[k].prev].p, q, nodes[nodes[k].next].p) > 0) continue;
       if (cross(pa, pb, q) >= 0 && cross(pb, pc, q) >= 0 && cross(pc, pa, q) >= 0) return false;
     }
     return true;
