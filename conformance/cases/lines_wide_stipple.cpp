@@ -124,3 +124,34 @@ CONF_CASE(lines_stipple_clipped, "lines stipple clip", 64, 64) {
   }
   glEnd();
 }
+
+// GL_LINE_SMOOTH (findings §5): the aaline rectangle, coverage in alpha; widths 0.5 to 5.5,
+// blended and not, smooth and flat colours, short lines.
+CONF_CASE(lines_smooth_widths, "lines primitives blend", 96, 64) {
+  conf::pixelOrtho(96, 64);
+  glEnable(GL_LINE_SMOOTH);
+  const float widths[] = {0.5f, 1.0f, 1.5f, 2.0f, 3.0f, 5.5f};
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass) {
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glShadeModel(GL_FLAT);
+    }
+    for (int i = 0; i < 6; ++i) {
+      glLineWidth(widths[i]);
+      const float y = 4.5f + float(i) * 5.0f + float(pass) * 32.0f;
+      glBegin(GL_LINES);
+      glColor4f(1, 0.2f, 0.1f, 1);
+      glVertex2f(3.5f, y);
+      glColor4f(0.1f, 0.8f, 1, 0.8f);
+      glVertex2f(44.0f, y + 2.3f);
+      glColor4f(1, 1, 0.3f, 1);
+      glVertex2f(50.0f + float(i) * 7.0f, 2.0f + float(pass) * 32.0f);
+      glColor4f(0.3f, 1, 0.3f, 1);
+      glVertex2f(54.5f + float(i) * 6.0f, 29.0f + float(pass) * 32.0f);
+      glVertex2f(90.2f, y);  // short
+      glVertex2f(91.0f, y + 0.6f);
+      glEnd();
+    }
+  }
+}

@@ -6,8 +6,10 @@
 // in the reference's order on y-down window coordinates; the quad goes to rasterQuad.
 #include "raster/LineSetup.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "raster/PointSetup.h"
 #include "raster/QuadSetup.h"
 
 namespace gl_compat {
@@ -38,6 +40,92 @@ inline float downY(const RasterState& rs, float y) {
   return rs.key.llvmpipeNumerics ? y : float(rs.fb->height) - y;
 }
 
+// GL_LINE_SMOOTH: the draw module's aaline stage (findings §5): a rectangle half a pixel longer
+// at each end and hw on each side, as the triangles (q2, q1, q0), (q3, q1, q2) through triangle
+// setup (snapped half to even, the setup's vertex order, float planes), with a linear varying
+// (u, hw, s, hl) whose coverage cw·cl scales alpha; each covered pixel is drawn on its own.
+void smoothLine(const RasterState& rs, const LineParams& lp, const WinVertex& v0, const WinVertex& v1,
+                const float* flatColor) {
+  const float w = lp.smoothWidth;
+  const float hw = w <= 1.0f ? 1.0f : 0.5f * w + 0.5f;
+  const float y0 = downY(rs, v0.y), y1 = downY(rs, v1.y);
+  const float dx = v1.x - v0.x, dy = y1 - y0;
+  const float len = std::sqrt(dx * dx + dy * dy);
+  if (!(len > 0.0f)) return;
+  const float ca = dx / len, sa = dy / len;
+  const float hl = float(0.5 * double(len)) + 0.5f;
+  const float tl = 0.5f, tw = hw;
+  float qx[4], qy[4];
+  qx[0] = v0.x + (-tl * ca - tw * sa), qy[0] = y0 + (-tl * sa + tw * ca);
+  qx[1] = v0.x + (-tl * ca - -tw * sa), qy[1] = y0 + (-tl * sa + -tw * ca);
+  qx[2] = v1.x + (tl * ca - tw * sa), qy[2] = y1 + (tl * sa + tw * ca);
+  qx[3] = v1.x + (tl * ca - -tw * sa), qy[3] = y1 + (tl * sa + -tw * ca);
+  const float vu[4] = {-hw, hw, -hw, hw}, vs[4] = {-hl, -hl, hl, hl};
+  const WinVertex* src[4] = {&v0, &v0, &v1, &v1};
+  const bool smooth = rs.key.smooth;
+  const int H = rs.fb->height;
+  static constexpr int kTris[2][3] = {{2, 1, 0}, {3, 1, 2}};
+  for (const auto& t : kTris) {
+    int64_t X[3], Y[3];
+    for (int i = 0; i < 3; ++i) {
+      X[i] = int64_t(std::nearbyint((qx[t[i]] - 0.5f) * 256.0f));
+      Y[i] = int64_t(H - 1) * 256 - int64_t(std::nearbyint((qy[t[i]] - 0.5f) * 256.0f));
+    }
+    const int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+    if (area == 0) continue;
+    const bool ccw = area > 0;
+    const int o[3] = {ccw ? t[0] : t[1], ccw ? t[1] : t[0], t[2]};
+    const float x0c = qx[o[0]] - 0.5f, y0c = qy[o[0]] - 0.5f;
+    const float dx01 = qx[o[0]] - qx[o[1]], dy01 = qy[o[0]] - qy[o[1]];
+    const float dx20 = qx[o[2]] - qx[o[0]], dy20 = qy[o[2]] - qy[o[0]];
+    const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+    const float dx01o = dx01 * ooa, dy01o = dy01 * ooa, dx20o = dx20 * ooa, dy20o = dy20 * ooa;
+    auto plane = [&](float a0, float a1, float a2) {
+      const float d01 = a0 - a1, d20 = a2 - a0;
+      Plane p;
+      p.dx = d01 * dy20o - d20 * dy01o;
+      p.dy = d20 * dx01o - d01 * dx20o;
+      p.c = a0 - (p.dx * x0c + p.dy * y0c);
+      return p;
+    };
+    auto attr = [&](auto get) { return plane(get(o[0]), get(o[1]), get(o[2])); };
+    const Plane pu = attr([&](int i) { return vu[i]; }), ps = attr([&](int i) { return vs[i]; });
+    const Plane pz = attr([&](int i) { return src[i]->z; });
+    const Plane pw = attr([&](int i) { return src[i]->oow; });
+    Plane pc[4];
+    for (int c = 0; c < 4; ++c) pc[c] = attr([&](int i) { return src[i]->color[c] * src[i]->oow; });
+    const int ord[3] = {0, ccw ? 1 : 2, ccw ? 2 : 1};
+    int64_t A[3], B[3], C[3];
+    for (int e = 0; e < 3; ++e) {
+      const int a = ord[e], b = ord[(e + 1) % 3];
+      const int64_t ddx = X[b] - X[a], ddy = Y[b] - Y[a];
+      const bool inclusive = ddy < 0 || (ddy == 0 && ddx > 0);
+      A[e] = -ddy * 256, B[e] = ddx * 256, C[e] = ddy * X[a] - ddx * Y[a] + (inclusive ? 0 : -1);
+    }
+    const int64_t xmin = std::min({X[0], X[1], X[2]}), xmax = std::max({X[0], X[1], X[2]});
+    const int64_t ymin = std::min({Y[0], Y[1], Y[2]}), ymax = std::max({Y[0], Y[1], Y[2]});
+    const int xa = int(std::max<int64_t>(rs.rect[0], xmin / 256 - 1)), xb = int(std::min<int64_t>(rs.rect[2], xmax / 256 + 2));
+    const int ga = int(std::max<int64_t>(rs.rect[1], ymin / 256 - 1)), gb = int(std::min<int64_t>(rs.rect[3], ymax / 256 + 2));
+    auto ev = [](const Plane& p, int px, int row) { return std::fma(p.dy, float(row), std::fma(p.dx, float(px), p.c)); };
+    auto sat = [](float x) { return x < 0.0f ? 0.0f : x > 1.0f ? 1.0f : x; };
+    for (int gy = ga; gy < gb; ++gy)
+      for (int px = xa; px < xb; ++px) {
+        bool in = true;
+        for (int e = 0; e < 3 && in; ++e) in = A[e] * px + B[e] * gy + C[e] >= 0;
+        if (!in) continue;
+        const int row = H - 1 - gy;
+        WinVertex f = v1;
+        const float ww = 1.0f / ev(pw, px, row);
+        for (int c = 0; c < 4; ++c) f.color[c] = smooth ? ev(pc[c], px, row) * ww : flatColor[c];
+        f.z = ev(pz, px, row);
+        const float a0 = ev(pu, px, row), a1 = hw, a2 = ev(ps, px, row), a3 = hl;
+        const float cw = sat(a1 + -std::fabs(a0));
+        const float cl = sat(a3 + -std::fabs(a2)) * std::min(1.0f, (a3 * 2.0f - 1.0f) / a3);
+        pixelQuad(rs, f, px, row, f.color[3] * (cw * cl));
+      }
+  }
+}
+
 }  // namespace
 
 void rasterLine(const RasterState& rs, const LineParams& lp, const WinVertex& v1, const WinVertex& v2,
@@ -45,6 +133,7 @@ void rasterLine(const RasterState& rs, const LineParams& lp, const WinVertex& v1
   if (!(std::isfinite(v1.x) && std::isfinite(v1.y) && std::isfinite(v1.z) && std::isfinite(v2.x) &&
         std::isfinite(v2.y) && std::isfinite(v2.z)))
     return;
+  if (lp.smooth) return smoothLine(rs, lp, v1, v2, flatColor);
   const float x1 = v1.x, y1 = downY(rs, v1.y), x2 = v2.x, y2 = downY(rs, v2.y);
   // Clipping keeps window coordinates within the viewport (at most 2^15 from the origin);
   // anything beyond that did not come through the clipper and is not drawn.

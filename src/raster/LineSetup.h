@@ -11,6 +11,8 @@ namespace gl_compat {
 // The line state a draw uses, validated (Context::validate from state/LinePointState.h).
 struct LineParams {
   float width = 1.0f;           // glLineWidth clamped to [1, 255] (ALIASED_LINE_WIDTH_RANGE)
+  bool smooth = false;          // GL_LINE_SMOOTH (the aaline stage: LineSetup.cpp smoothLine)
+  float smoothWidth = 1.0f;     // the width as given, clamped to [0, 255] (not rounded)
   bool stipple = false;         // GL_LINE_STIPPLE
   int stippleFactor = 1;        // 1..256
   uint16_t stipplePattern = 0xFFFF;

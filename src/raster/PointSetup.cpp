@@ -34,9 +34,7 @@ float pointSizeFor(const PointParams& pp, float d) {
   return s;
 }
 
-namespace {
-
-// One pixel through the fragment pipeline with constant attributes (smooth points).
+// One pixel through the fragment pipeline with constant attributes (smooth points and lines).
 void pixelQuad(const RasterState& rs, const WinVertex& v, int px, int row, float alpha) {
   QuadSetup q;
   const int64_t x0 = int64_t(px) * 256 - 128, y0 = int64_t(row) * 256 - 128;
@@ -55,6 +53,8 @@ void pixelQuad(const RasterState& rs, const WinVertex& v, int px, int row, float
   }
   rasterQuad(rs, q);
 }
+
+namespace {
 
 // GL_POINT_SMOOTH as the reference's aapoint stage draws it (findings §6.2): a square of half
 // side r = (size <= 2 ? 1 : size/2) as the triangles (q0,q1,q2), (q0,q2,q3) with the varying

@@ -29,4 +29,8 @@ float pointSizeFor(const PointParams& pp, float eyeDistance);
 // colour, depth and texture coordinates are constant over it.
 void rasterPoint(const RasterState& rs, const PointParams& pp, const WinVertex& v, float size);
 
+// One pixel (px, row y down) with v's constant attributes and the given alpha, through the
+// fragment pipeline (the smooth point and line stages, whose coverage scales alpha per pixel).
+void pixelQuad(const RasterState& rs, const WinVertex& v, int px, int row, float alpha);
+
 }  // namespace gl_compat

@@ -73,6 +73,8 @@ void buildLinePointParams(GLState& st, VertexState& vs, RasterState& rs) {
   LineParams& line = vs.line;
   PointParams& point = vs.point;
   line.width = std::min(s.lineWidth, kMaxLineWidth);  // st/mesa clamps to the range (findings §2)
+  line.smooth = st.lineSmooth != GL_FALSE;
+  line.smoothWidth = std::min(s.lineWidth, kMaxLineWidth);
   line.stipple = s.lineStipple != GL_FALSE;
   line.stippleFactor = s.stippleRepeat;
   line.stipplePattern = s.stipplePattern;
