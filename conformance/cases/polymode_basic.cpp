@@ -232,3 +232,43 @@ CONF_CASE(polymode_offset_fill_depth, "polygon-offset depth", 64, 64) {
   glEnd();
   conf::record("fill_enabled", glIsEnabled(GL_POLYGON_OFFSET_FILL));
 }
+
+// Polygon offset of LINE edges by slope only (factor, no units) over a filled, tilted quad, then
+// unoffset edges in front. (Line stipple on LINE-mode edges is not covered: ours differs from
+// the reference on some pixels, its counter rule there is not probed.)
+CONF_CASE(polymode_offset_slope_lines, "polygon-mode polygon-offset lines depth", 64, 64) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1, 1, -1, 1, 1.5, 8);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  glBegin(GL_QUADS);
+  glColor3f(0.25f, 0.25f, 0.4f);
+  glVertex3f(-2.5f, -2.0f, -2.5f);
+  glVertex3f(2.5f, -2.0f, -6.0f);
+  glVertex3f(2.0f, 2.5f, -6.5f);
+  glVertex3f(-2.0f, 2.0f, -2.5f);
+  glEnd();
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  glEnable(GL_POLYGON_OFFSET_LINE);
+  glPolygonOffset(-1.5f, 0.0f);
+  glBegin(GL_QUADS);
+  glColor3f(1, 1, 0.5f);
+  glVertex3f(-2.5f, -2.0f, -2.5f);
+  glVertex3f(2.5f, -2.0f, -6.0f);
+  glVertex3f(2.0f, 2.5f, -6.5f);
+  glVertex3f(-2.0f, 2.0f, -2.5f);
+  glEnd();
+  glDisable(GL_POLYGON_OFFSET_LINE);
+  glBegin(GL_TRIANGLES);
+  glColor3f(0.5f, 1, 0.5f);
+  glVertex3f(-0.6f, -0.6f, -2.0f);
+  glVertex3f(0.6f, -0.5f, -2.0f);
+  glVertex3f(0.0f, 0.7f, -2.0f);
+  glColor3f(1, 0.5f, 0.5f);
+  glVertex3f(-0.9f, 0.6f, -2.2f);
+  glVertex3f(-0.3f, 0.7f, -2.2f);
+  glVertex3f(-0.6f, 0.95f, -2.2f);
+  glEnd();
+}
