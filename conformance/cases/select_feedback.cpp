@@ -382,3 +382,113 @@ CONF_CASE(select_pick_grid, "selection", 64, 48) {
   recordError("err");
   renderAfter();
 }
+
+// Lines and points: every segment of GL_LINES, strips and loops is a LINE_TOKEN (none is a
+// LINE_RESET_TOKEN, stippled or not), whole and before stipple; a clipped line reports its
+// clipped ends; a point outside the volume reports nothing.
+CONF_CASE(feedback_lines_points, "feedback", 64, 48) {
+  static GLfloat fb[1024];
+  glFeedbackBuffer(1024, GL_3D_COLOR, fb);
+  glRenderMode(GL_FEEDBACK);
+  glBegin(GL_LINES);
+  glColor3f(1, 0, 0);
+  glVertex2f(0, 0);
+  glColor3f(0, 1, 0);
+  glVertex2f(0.5f, 0.5f);
+  glVertex2f(-0.5f, 0);
+  glVertex3f(-0.5f, 0.5f, 0.5f);
+  glEnd();
+  glBegin(GL_LINE_STRIP);
+  glVertex2f(0, 0);
+  glVertex2f(0.5f, 0);
+  glVertex2f(0.5f, 0.5f);
+  glEnd();
+  glBegin(GL_LINE_LOOP);
+  glVertex2f(0, 0);
+  glVertex2f(0.5f, 0);
+  glVertex2f(0.5f, 0.5f);
+  glEnd();
+  glBegin(GL_POINTS);
+  glVertex2f(0.1f, 0.1f);
+  glVertex2f(2, 2);
+  glVertex3f(-0.25f, 0.3f, -0.75f);
+  glEnd();
+  glEnable(GL_LINE_STIPPLE);
+  glLineStipple(1, 0x00FF);
+  glBegin(GL_LINE_STRIP);
+  glVertex2f(0, 0);
+  glVertex2f(0.5f, 0);
+  glVertex2f(0.5f, 0.5f);
+  glEnd();
+  glDisable(GL_LINE_STIPPLE);
+  glBegin(GL_LINES);  // clipped at x = 1
+  glVertex2f(0.25f, -0.5f);
+  glVertex2f(1.75f, 0.5f);
+  glEnd();
+  const GLint n = glRenderMode(GL_RENDER);
+  recordFeedback("l", n, fb);
+  recordError("err");
+  renderAfter();
+}
+
+// glPolygonMode LINE and POINT in feedback: a triangle's edges in the reference's order with a
+// LINE_RESET_TOKEN first, points at its vertices, culling before the mode.
+CONF_CASE(feedback_polygon_mode, "feedback", 64, 48) {
+  static GLfloat fb[1024];
+  glFeedbackBuffer(1024, GL_3D, fb);
+  glRenderMode(GL_FEEDBACK);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  tri(0, 0, 0);
+  glEnable(GL_CULL_FACE);
+  glBegin(GL_TRIANGLES);  // clockwise: culled
+  glVertex2f(-0.5f, -0.5f);
+  glVertex2f(0, 0.5f);
+  glVertex2f(0.5f, -0.5f);
+  glEnd();
+  glDisable(GL_CULL_FACE);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+  tri(0.5f, 0.25f, 0);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  const GLint n = glRenderMode(GL_RENDER);
+  recordFeedback("m", n, fb);
+  recordError("err");
+  renderAfter();
+}
+
+// glDrawPixels and glCopyPixels report DRAW_PIXEL_TOKEN / COPY_PIXEL_TOKEN with the raster
+// position (nothing when it is invalid) and draw nothing; in selection mode they are no hits.
+CONF_CASE(feedback_pixel_tokens, "feedback", 64, 48) {
+  static GLfloat fb[256];
+  static GLuint sel[64];
+  static const GLubyte px[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  glFeedbackBuffer(256, GL_4D_COLOR_TEXTURE, fb);
+  glRenderMode(GL_FEEDBACK);
+  glColor4f(0.25f, 0.5f, 0.75f, 1);
+  glRasterPos3f(-0.25f, 0.25f, 0.5f);
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  glCopyPixels(0, 0, 2, 2, GL_COLOR);
+  glRasterPos2f(3, 3);  // invalid
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  const GLint n = glRenderMode(GL_RENDER);
+  recordFeedback("p", n, fb);
+  glSelectBuffer(64, sel);
+  glRenderMode(GL_SELECT);
+  glInitNames();
+  glPushName(1);
+  glRasterPos3f(-0.5f, -0.5f, 0.2f);
+  glLoadName(2);
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  glLoadName(3);
+  glBegin(GL_LINES);
+  glVertex3f(0, 0, -1);
+  glVertex3f(0.1f, 0, 0.3f);
+  glEnd();
+  glLoadName(4);
+  glBegin(GL_POINTS);
+  glVertex3f(0, 0, 0.4f);
+  glEnd();
+  const GLint hits = glRenderMode(GL_RENDER);
+  recordSelect("s", hits, sel, hits > 0 ? hits * 4 : 0);
+  recordError("err");
+  renderAfter();
+}

@@ -652,6 +652,9 @@ TEST_F(ErrorRules, NotYetImplementedFunctionsRecordInvalidOperation) {
       {"glBitmap", [] { glBitmap(0, 0, 0, 0, 1, 1, nullptr); }},
       {"glPolygonStipple", [] { const GLubyte m[128] = {}; glPolygonStipple(m); }},
       {"glSelectBuffer", [] { GLuint b[4]; glSelectBuffer(4, b); }},
+      // ARB_imaging (not in GL 1.5 core): still stubs.
+      {"glConvolutionParameteri", [] { glConvolutionParameteri(GL_CONVOLUTION_1D, GL_CONVOLUTION_BORDER_MODE, GL_REDUCE); }},
+      {"glResetHistogram", [] { glResetHistogram(GL_HISTOGRAM); }},
   };
   int tried = 0;
   for (const Stub& s : stubs) {
