@@ -39,6 +39,8 @@ double orient(const MeshVertex& a, const MeshVertex& b, const MeshVertex& c) {
   return (b.s - a.s) * (c.t - a.t) - (b.t - a.t) * (c.s - a.s);
 }
 
+double l1(const MeshVertex& a, const MeshVertex& b) { return std::fabs(a.s - b.s) + std::fabs(a.t - b.t); }
+
 int longAxis(const double v[3]) {
   int i = 0;
   if (std::fabs(v[1]) > std::fabs(v[0])) i = 1;
@@ -290,15 +292,22 @@ bool Mesh::splitCrossings() {
                      std::min(std::max(u0.s, u1.s), std::max(w0.s, w1.s)));
     p.t = std::clamp(u0.t + f * (u1.t - u0.t), std::max(std::min(u0.t, u1.t), std::min(w0.t, w1.t)),
                      std::min(std::max(u0.t, u1.t), std::max(w0.t, w1.t)));
-    int id;
+    int id = -1;
     auto found = byPosition.find({p.s, p.t});
-    if (found != byPosition.end()) {
+    // A crossing at (or within rounding of) an end of either piece is that vertex: an edge
+    // through a vertex is split there without a combine call.
+    const double near = 1e-12 * (l1(u0, u1) + l1(w0, w1));
+    const int ends[4] = {U.l, U.r, W.l, W.r};
+    for (int e : ends)
+      if (id < 0 && l1(p, verts[e]) <= near) id = e;
+    if (id >= 0) {
+    } else if (found != byPosition.end()) {
       id = found->second;  // the crossing is an existing vertex: a split, no combine
     } else {
       float w[4];
       auto edgeWeights = [&](const MeshVertex& o, const MeshVertex& d, float* out) {
-        const double t1 = std::fabs(p.s - o.s) + std::fabs(p.t - o.t);
-        const double t2 = std::fabs(p.s - d.s) + std::fabs(p.t - d.t);
+        const double t1 = l1(p, o);
+        const double t2 = l1(p, d);
         const double sum = t1 + t2;
         out[0] = sum > 0 ? float(0.5 * t2 / sum) : 0.25f;
         out[1] = sum > 0 ? float(0.5 * t1 / sum) : 0.25f;
@@ -349,7 +358,9 @@ bool Mesh::splitCrossings() {
     for (size_t i = 0; i < active.size();) {
       Piece& e = active[i];
       const bool ends = e.r == v;
-      const bool passes = !ends && orient(verts[e.l], verts[e.r], P) == 0;
+      // Through v, to rounding (the piece may end at an earlier crossing's inexact vertex).
+      const double len = l1(verts[e.l], verts[e.r]);
+      const bool passes = !ends && std::fabs(orient(verts[e.l], verts[e.r], P)) <= 1e-12 * len * len;
       if (ends || passes) {
         if (passes) splits[e.seg].push_back(v);
         through.push_back(e);
