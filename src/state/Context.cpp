@@ -269,6 +269,11 @@ void Context::flushBatch() {
     pending.texUnits = batch.texUnits;
     pending.hasNormals = batch.hasNormals;
     pending.normal.insert(pending.normal.end(), batch.normal.begin(), batch.normal.end());
+    if (!batch.edgeFlag.empty() || !pending.edgeFlag.empty()) {  // keep one flag per vertex
+      pending.edgeFlag.resize(pending.pos.size(), 1);
+      pending.edgeFlag.insert(pending.edgeFlag.end(), batch.edgeFlag.begin(), batch.edgeFlag.end());
+      pending.edgeFlag.resize(pending.pos.size() + batch.pos.size(), 1);
+    }
     pending.pos.insert(pending.pos.end(), batch.pos.begin(), batch.pos.end());
     pending.color.insert(pending.color.end(), batch.color.begin(), batch.color.end());
     pending.tex.insert(pending.tex.end(), batch.tex.begin(), batch.tex.end());

@@ -41,8 +41,9 @@ void drawBitmap(Context& c, int width, int height, float xorig, float yorig, con
   c.validate();
   RasterState& rs = c.rasterState;
   currentTriangleHook(&rs.hook, &rs.hookUser);
-  const bool cullFront = rs.cullFront, cullBack = rs.cullBack;
-  rs.cullFront = rs.cullBack = false;  // a bitmap is not a polygon: never culled
+  const bool cullFront = rs.cullFront, cullBack = rs.cullBack, fillOffset = rs.fillOffset;
+  rs.cullFront = rs.cullBack = false;  // a bitmap is not a polygon: never culled, never offset
+  rs.fillOffset = false;
   WinVertex v{};
   v.z = ((r.position[2] * 2.0f - 1.0f) * 0.5f + 0.5f);
   v.oow = 1.0f;
@@ -81,6 +82,7 @@ void drawBitmap(Context& c, int width, int height, float xorig, float yorig, con
   finishRaster(rs);
   rs.cullFront = cullFront;
   rs.cullBack = cullBack;
+  rs.fillOffset = fillOffset;
   ++c.stats.draws;
 }
 

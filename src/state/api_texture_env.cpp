@@ -81,6 +81,15 @@ void setEnv(GLenum target, GLenum pname, const float* p) {
     ctx->markDirty(kDirtyTexture);
     return;
   }
+  if (target == GL_POINT_SPRITE) {  // ARB_point_sprite: GL_COORD_REPLACE of the active unit
+    if (pname != GL_COORD_REPLACE) return ctx->recordError(GL_INVALID_ENUM);
+    if (p[0] != 0.0f && p[0] != 1.0f) return ctx->recordError(GL_INVALID_VALUE);  // GL_TRUE/FALSE
+    const uint8_t bit = uint8_t(1u << ctx->st.activeTexture);
+    uint8_t& cr = ctx->st.lp.coordReplace;
+    cr = p[0] != 0.0f ? uint8_t(cr | bit) : uint8_t(cr & ~bit);
+    ctx->markDirty(kDirtyRaster);
+    return;
+  }
   if (target != GL_TEXTURE_ENV) return ctx->recordError(GL_INVALID_ENUM);
   CombineState& cs = env.combine;
   const GLenum e = enumOf(p[0]);
@@ -142,6 +151,11 @@ bool getEnv(GLenum target, GLenum pname, double out[4], int* n, Kind* kind) {
     if (pname != GL_TEXTURE_LOD_BIAS) return ctx->recordError(GL_INVALID_ENUM), false;
     out[0] = env.lodBias;
     *kind = Kind::Bias;
+    return true;
+  }
+  if (target == GL_POINT_SPRITE) {
+    if (pname != GL_COORD_REPLACE) return ctx->recordError(GL_INVALID_ENUM), false;
+    out[0] = (ctx->st.lp.coordReplace >> ctx->st.activeTexture) & 1u;
     return true;
   }
   if (target != GL_TEXTURE_ENV) return ctx->recordError(GL_INVALID_ENUM), false;

@@ -23,6 +23,11 @@ inline void vertex4f(float x, float y, float z, float w) {
   const GLState& s = ctx->st;
   if (s.colorSum && !s.light.lighting) b.secondary.push_back(s.current.secondaryColor);
   if (s.fog.enabled && s.fog.coordSrc == GL_FOG_COORD) b.fogCoord.push_back(s.current.fogCoord);
+  // Edge flags (§2.6.2) only once one is false: until then every edge is a boundary edge.
+  if (!s.current.edgeFlag || !b.edgeFlag.empty()) {
+    b.edgeFlag.resize(b.pos.size() - 1, 1);
+    b.edgeFlag.push_back(s.current.edgeFlag ? 1 : 0);
+  }
 }
 inline void color4f(float r, float g, float b, float a) {
   if (Context* ctx = Context::current()) {

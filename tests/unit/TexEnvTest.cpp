@@ -693,7 +693,9 @@ TEST_F(TexEnvApi, ErrorsChangeNothing) {
   const Bad bad[] = {
       {"target TEXTURE_2D", GL_INVALID_ENUM, [] { glTexEnvi(GL_TEXTURE_2D, GL_TEXTURE_ENV_MODE, GL_ADD); }},
       // ours: the reference (GL 4.5) accepts point sprites and NV_texture_env_combine4
-      {"target POINT_SPRITE (GL 2.0)", GL_INVALID_ENUM, [] { glTexEnvi(0x8861, 0x8862, 1); }},
+      // ARB_point_sprite: GL_COORD_REPLACE takes GL_TRUE/GL_FALSE, and is the target's only pname.
+      {"POINT_SPRITE COORD_REPLACE not a boolean", GL_INVALID_VALUE, [] { glTexEnvi(0x8861, 0x8862, 7); }},
+      {"POINT_SPRITE bad pname", GL_INVALID_ENUM, [] { glTexEnvi(0x8861, GL_TEXTURE_ENV_MODE, GL_REPLACE); }},
       {"pname MIN_FILTER", GL_INVALID_ENUM, [] { glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_MIN_FILTER, GL_NEAREST); }},
       {"LOD_BIAS on TEXTURE_ENV", GL_INVALID_ENUM, [] { glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_LOD_BIAS, 1); }},
       {"MODE on FILTER_CONTROL", GL_INVALID_ENUM, [] { glTexEnvi(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_ENV_MODE, GL_ADD); }},
