@@ -11,8 +11,7 @@
 #include <stdlib.h>
 
 #define NTREES 25
-static int alphaTest = 1, blend = 1, sorted = 1, paused = 0;
-static double pausedAt = 0.0, pauseOffset = 0.0;
+static int alphaTest = 1, blend = 1, sorted = 1;
 static GLuint treeTex, grassTex;
 static float treeX[NTREES], treeZ[NTREES], treeS[NTREES];
 
@@ -94,7 +93,7 @@ static void plantTrees(void) {
 }
 
 static void display(void) {
-  const double t = (paused ? pausedAt : demoSeconds()) - pauseOffset;
+  const double t = demoTime();
   const double orbit = 0.35 * t + 0.4;
   const float ex = (float)(13.0 * sin(orbit)), ez = (float)(13.0 * cos(orbit));
   /* Billboards turn about the vertical axis to face the camera: their right vector is the
@@ -162,11 +161,7 @@ static void keyboard(unsigned char key, int x, int y) {
   if (key == 'a') alphaTest = !alphaTest;
   if (key == 'b') blend = !blend;
   if (key == 's') sorted = !sorted;
-  if (key == ' ') {
-    if (paused) pauseOffset += demoSeconds() - pausedAt;
-    else pausedAt = demoSeconds();
-    paused = !paused;
-  }
+  if (key == ' ') demoTogglePause();
   glutPostRedisplay();
 }
 

@@ -7,8 +7,7 @@
 #include <math.h>
 #include <stdio.h>
 
-static int textured = 1, lit = 1, gold = 0, paused = 0;
-static double pausedAt = 0.0, pauseOffset = 0.0;
+static int textured = 1, lit = 1, gold = 0;
 static GLuint tex;
 
 /* A 128x128 sphere map: texel (s,t) maps to the point (x,y) = 2(s,t)-1 of the unit disc, whose
@@ -71,7 +70,7 @@ static void material(void) {
 }
 
 static void display(void) {
-  const double t = (paused ? pausedAt : demoSeconds()) - pauseOffset;
+  const double t = demoTime();
   char l1[64];
   const char* help[3];
   glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
@@ -113,11 +112,7 @@ static void keyboard(unsigned char key, int x, int y) {
   if (key == 't') textured = !textured;
   if (key == 'l') lit = !lit;
   if (key == 'm') gold = !gold;
-  if (key == ' ') {
-    if (paused) pauseOffset += demoSeconds() - pausedAt;
-    else pausedAt = demoSeconds();
-    paused = !paused;
-  }
+  if (key == ' ') demoTogglePause();
   glutPostRedisplay();
 }
 

@@ -10,8 +10,7 @@
 #include <math.h>
 #include <stdio.h>
 
-static int object = 0, normalMap = 0, skybox = 1, paused = 0;
-static double pausedAt = 0.0, pauseOffset = 0.0;
+static int object = 0, normalMap = 0, skybox = 1;
 static GLuint tex;
 
 static void makeFace(int face, int size, unsigned char* out) {
@@ -91,7 +90,7 @@ static void drawSkybox(void) {
 }
 
 static void display(void) {
-  const double t = (paused ? pausedAt : demoSeconds()) - pauseOffset;
+  const double t = demoTime();
   const float cam = (float)(20.0 * t), tilt = 15.0f;
   static const char* const kObject[] = {"sphere", "torus", "teapot"};
   char l1[64], l2[64];
@@ -157,11 +156,7 @@ static void keyboard(unsigned char key, int x, int y) {
   if (key == 'o') object = (object + 1) % 3;
   if (key == 'n') normalMap = !normalMap;
   if (key == 's') skybox = !skybox;
-  if (key == ' ') {
-    if (paused) pauseOffset += demoSeconds() - pausedAt;
-    else pausedAt = demoSeconds();
-    paused = !paused;
-  }
+  if (key == ' ') demoTogglePause();
   glutPostRedisplay();
 }
 

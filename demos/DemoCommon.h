@@ -16,6 +16,16 @@
 /* Seconds since glutInit (the virtual clock when headless). */
 static inline double demoSeconds(void) { return glutGet(GLUT_ELAPSED_TIME) / 1000.0; }
 
+/* The animation clock, frozen while paused (the space key in every demo). */
+static int demoPaused = 0;
+static double demoPausedAt = 0.0, demoPauseOffset = 0.0;
+static inline double demoTime(void) { return (demoPaused ? demoPausedAt : demoSeconds()) - demoPauseOffset; }
+static inline void demoTogglePause(void) {
+  if (demoPaused) demoPauseOffset += demoSeconds() - demoPausedAt;
+  else demoPausedAt = demoSeconds();
+  demoPaused = !demoPaused;
+}
+
 /* A small integer hash (deterministic on every platform): texture noise without rand(). */
 static inline unsigned demoHash(unsigned x, unsigned y, unsigned seed) {
   unsigned h = x * 374761393u + y * 668265263u + seed * 2246822519u;

@@ -16,9 +16,8 @@ static const GLenum kMin[] = {GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST_MIPMAP_NEAREST
 static const char* const kMinName[] = {"LINEAR_MIPMAP_LINEAR", "NEAREST_MIPMAP_NEAREST", "LINEAR"};
 static const float kSky[4] = {0.62f, 0.7f, 0.8f, 1.0f};
 
-static int fogMode = 0, minMode = 0, paused = 0;
+static int fogMode = 0, minMode = 0;
 static float density = 0.08f;
-static double pausedAt = 0.0, pauseOffset = 0.0;
 static GLuint tex;
 
 static float height(float x, float z) {
@@ -60,7 +59,7 @@ static void vertex(int i, int j, float scroll) {
 }
 
 static void display(void) {
-  const double t = (paused ? pausedAt : demoSeconds()) - pauseOffset;
+  const double t = demoTime();
   static const float sun[4] = {-0.4f, 0.8f, 0.3f, 0.0f};
   char l1[64], l2[64];
   const char* help[4];
@@ -118,11 +117,7 @@ static void keyboard(unsigned char key, int x, int y) {
   if (key == 'm') minMode = (minMode + 1) % 3;
   if (key == '+' && density < 0.5f) density *= 1.5f;
   if (key == '-' && density > 0.01f) density /= 1.5f;
-  if (key == ' ') {
-    if (paused) pauseOffset += demoSeconds() - pausedAt;
-    else pausedAt = demoSeconds();
-    paused = !paused;
-  }
+  if (key == ' ') demoTogglePause();
   glutPostRedisplay();
 }
 

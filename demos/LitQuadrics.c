@@ -10,8 +10,7 @@
 #include <math.h>
 #include <stdio.h>
 
-static int textured = 1, light1 = 1, light2 = 1, smooth = 1, outside = 1, paused = 0;
-static double pausedAt = 0.0, pauseOffset = 0.0;
+static int textured = 1, light1 = 1, light2 = 1, smooth = 1, outside = 1;
 static GLuint tex;
 static GLUquadric* quad;
 
@@ -63,7 +62,7 @@ static void place(float x, float y, double t, float speed) {
 }
 
 static void display(void) {
-  const double t = (paused ? pausedAt : demoSeconds()) - pauseOffset;
+  const double t = demoTime();
   static const float spec[4] = {0.6f, 0.6f, 0.6f, 1.0f};
   static const float diff[4] = {0.9f, 0.9f, 0.9f, 1.0f};
   char l1[64], l2[64];
@@ -119,11 +118,7 @@ static void keyboard(unsigned char key, int x, int y) {
   if (key == '2') light2 = !light2;
   if (key == 'n') smooth = !smooth;
   if (key == 'o') outside = !outside;
-  if (key == ' ') {
-    if (paused) pauseOffset += demoSeconds() - pausedAt;
-    else pausedAt = demoSeconds();
-    paused = !paused;
-  }
+  if (key == ' ') demoTogglePause();
   glutPostRedisplay();
 }
 

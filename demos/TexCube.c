@@ -15,8 +15,7 @@ static const char* const kMagName[] = {"LINEAR", "NEAREST"};
 static const GLenum kWrap[] = {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_CLAMP};
 static const char* const kWrapName[] = {"REPEAT", "CLAMP_TO_EDGE", "MIRRORED_REPEAT", "CLAMP"};
 
-static int minMode = 5, magMode = 0, wrapMode = 0, paused = 0;
-static double pausedAt = 0.0, pauseOffset = 0.0;
+static int minMode = 5, magMode = 0, wrapMode = 0;
 static GLuint tex;
 
 /* 64x64: a checkerboard of 8-texel squares in two tones, a bright border ring and hash noise,
@@ -71,7 +70,7 @@ static void cube(void) {
 }
 
 static void display(void) {
-  const double t = (paused ? pausedAt : demoSeconds()) - pauseOffset;
+  const double t = demoTime();
   char l1[64], l2[64], l3[64];
   const char* help[4];
   glClearColor(0.15f, 0.15f, 0.2f, 1.0f);
@@ -100,11 +99,7 @@ static void keyboard(unsigned char key, int x, int y) {
   if (key == 'f') minMode = (minMode + 1) % 6;
   if (key == 'g') magMode = (magMode + 1) % 2;
   if (key == 'w') wrapMode = (wrapMode + 1) % 4;
-  if (key == ' ') {
-    if (paused) pauseOffset += demoSeconds() - pausedAt;
-    else pausedAt = demoSeconds();
-    paused = !paused;
-  }
+  if (key == ' ') demoTogglePause();
   glutPostRedisplay();
 }
 
