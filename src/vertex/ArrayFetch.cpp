@@ -123,8 +123,15 @@ void arrayElement(Context& ctx, const ResolvedArrays& r, size_t i) {
     cur.color = Vec4(v[0], v[1], v[2], v[3]);
     if (ctx.st.light.colorMaterial) ctx.st.light.trackColor(cur.color);
   }
-  // Secondary colour and fog coordinate have no current value yet: their arrays are stored
-  // and validated but feed nothing (SEPARATE_SPECULAR/COLOR_SUM and fog are not implemented).
+  // Secondary colour (alpha stays 1, GL 1.4 §2.7) and fog coordinate (§2.7, §3.10).
+  if (en & (1u << kArrSecondaryColor)) {
+    readElement(r.a[kArrSecondaryColor], i, v, imm);
+    cur.secondaryColor = Vec4(v[0], v[1], v[2], 1.0f);
+  }
+  if (en & (1u << kArrFogCoord)) {
+    readElement(r.a[kArrFogCoord], i, v);
+    cur.fogCoord = v[0];
+  }
   if (en & 1u) {
     v[1] = 0.0f, v[2] = 0.0f, v[3] = 1.0f;
     readElement(r.a[kArrVertex], i, v);
