@@ -109,4 +109,8 @@ if(GL_COMPAT_REF_OSMESA AND GL_COMPAT_REF_GLU AND NOT GL_COMPAT_SANITIZE AND _gl
   add_test(NAME glut_dual_shapes
     COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/shapes' && mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/shapes' && cd '${CMAKE_CURRENT_BINARY_DIR}/shapes' && GL_COMPAT_HEADLESS=1 GL_COMPAT_OUTPUT=ours%d.png '$<TARGET_FILE:glut_shapes>' && GL_COMPAT_HEADLESS=1 GL_COMPAT_OUTPUT=ref%d.png '$<TARGET_FILE:glut_shapes_ref>' && '$<TARGET_FILE:glut_compare_frames>' ours0.png ref0.png")
   set_tests_properties(glut_dual_shapes PROPERTIES LABELS glut TIMEOUT 120)
+  # glut_dual_wire_shapes: every glutWire* shape (lines), ours against the reference.
+  add_test(NAME glut_dual_wire_shapes
+    COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/wire' && mkdir -p '${CMAKE_CURRENT_BINARY_DIR}/wire' && cd '${CMAKE_CURRENT_BINARY_DIR}/wire' && GL_COMPAT_HEADLESS=1 GL_COMPAT_OUTPUT=ours%d.png '$<TARGET_FILE:glut_shapes>' wire && GL_COMPAT_HEADLESS=1 GL_COMPAT_OUTPUT=ref%d.png '$<TARGET_FILE:glut_shapes_ref>' wire && '$<TARGET_FILE:glut_compare_frames>' ours0.png ref0.png")
+  set_tests_properties(glut_dual_wire_shapes PROPERTIES LABELS glut TIMEOUT 120)
 endif()

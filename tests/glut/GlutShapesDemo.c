@@ -2,8 +2,14 @@
  * cone, torus, cube, dodecahedron, octahedron, tetrahedron, icosahedron, cylinder, sierpinski
  * sponge, rhombic dodecahedron), for ctest glut_dual_shapes: rendered headless by gl_compat and by the GLUT built
  * against Debian's OSMesa, the frames must agree. The teapot's front faces wind clockwise, so it
- * is drawn with glFrontFace(GL_CW) and back-face culling, as GLUT programs do. */
+ * is drawn with glFrontFace(GL_CW) and back-face culling, as GLUT programs do. With the argument
+ * "wire" (ctest glut_dual_wire_shapes) every glutWire* shape instead, drawn with lines. */
 #include <GL/freeglut.h>
+
+#include <string.h>
+
+static int wire = 0;
+#define SHAPE(name, ...) (wire ? glutWire##name(__VA_ARGS__) : glutSolid##name(__VA_ARGS__))
 
 static void cell(int i) {
   glLoadIdentity();
@@ -30,20 +36,20 @@ static void display(void) {
   cell(0);
   glFrontFace(GL_CW);
   glEnable(GL_CULL_FACE);
-  glutSolidTeapot(1.2);
+  SHAPE(Teapot, 1.2);
   glDisable(GL_CULL_FACE);
   glFrontFace(GL_CCW);
-  cell(1); glutSolidSphere(1.0, 16, 12);
-  cell(2); glutSolidCone(0.9, 1.6, 14, 5);
-  cell(3); glutSolidTorus(0.3, 0.8, 10, 18);
-  cell(4); glutSolidCube(1.4);
-  cell(5); glScalef(0.6f, 0.6f, 0.6f); glutSolidDodecahedron();
-  cell(6); glutSolidOctahedron();
-  cell(7); glutSolidTetrahedron();
-  cell(8); glutSolidIcosahedron();
-  cell(9); glutSolidCylinder(0.7, 1.4, 12, 3);
-  cell(10); glutSolidSierpinskiSponge(2, offset, 1.0);
-  cell(11); glutSolidRhombicDodecahedron();
+  cell(1); SHAPE(Sphere, 1.0, 16, 12);
+  cell(2); SHAPE(Cone, 0.9, 1.6, 14, 5);
+  cell(3); SHAPE(Torus, 0.3, 0.8, 10, 18);
+  cell(4); SHAPE(Cube, 1.4);
+  cell(5); glScalef(0.6f, 0.6f, 0.6f); SHAPE(Dodecahedron);
+  cell(6); SHAPE(Octahedron);
+  cell(7); SHAPE(Tetrahedron);
+  cell(8); SHAPE(Icosahedron);
+  cell(9); SHAPE(Cylinder, 0.7, 1.4, 12, 3);
+  cell(10); SHAPE(SierpinskiSponge, 2, offset, 1.0);
+  cell(11); SHAPE(RhombicDodecahedron);
   glutSwapBuffers();
 }
 
@@ -57,6 +63,7 @@ static void reshape(int w, int h) {
 
 int main(int argc, char** argv) {
   glutInit(&argc, argv);
+  wire = argc > 1 && strcmp(argv[1], "wire") == 0;
   glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);
   glutInitWindowSize(320, 240);
   glutCreateWindow("glut shapes");
