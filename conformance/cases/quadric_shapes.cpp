@@ -1,8 +1,8 @@
 // conformance/cases/quadric_shapes.cpp — GLU quadrics (GLU 1.3 §6) drawn by our GLU and by
 // Debian's (SGI's) libGLU: every shape with texture coordinates and each normal mode, lit, both
-// orientations, the untextured sphere's pole fans and the disk's centre fan. Filled styles only:
-// lines and points do not rasterize yet (the GLU_LINE/SILHOUETTE/POINT call streams are compared
-// byte for byte in tests/glu, glu_quadrics_trace).
+// orientations, the untextured sphere's pole fans and the disk's centre fan. Filled styles here;
+// GLU_LINE/SILHOUETTE/POINT are drawn in geometry_lines.cpp (quadric_line_styles), and every
+// style's call stream is compared byte for byte in tests/glu (glu_quadrics_trace).
 #include "Case.h"
 
 namespace {
