@@ -8,6 +8,8 @@
 #include <GL/glext.h>
 #include <GL/glu.h>
 
+#include <array>
+#include <deque>
 #include <vector>
 
 #include "CaseUtil.h"
@@ -102,10 +104,11 @@ void CALLBACK tessBegin(GLenum mode) { glBegin(mode); }
 void CALLBACK tessVertex(void* v) { glVertex3dv(static_cast<const GLdouble*>(v)); }
 void CALLBACK tessEnd() { glEnd(); }
 void CALLBACK tessCombine(GLdouble c[3], void*[4], GLfloat[4], void** out) {
-  static std::vector<GLdouble*> pool;  // a few combine vertices per frame; freed at exit
-  GLdouble* v = new GLdouble[3]{c[0], c[1], c[2]};
-  pool.push_back(v);
-  *out = v;
+  // The new vertices must outlive the polygon: a deque keeps them in place as it grows, and
+  // frees them at exit.
+  static std::deque<std::array<GLdouble, 3>> pool;
+  pool.push_back({c[0], c[1], c[2]});
+  *out = pool.back().data();
 }
 
 }  // namespace
