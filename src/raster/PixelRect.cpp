@@ -95,15 +95,7 @@ void shadePixelRect(const RasterState& rs, const PixelRect& r) {
     }
   }
   st.addTo(*rs.stats);
-  LocalStats& t = rs.totals;
-  t.quads += st.quads;
-  t.fragments += st.fragments;
-  t.written += st.written;
-  t.blendedFragments += st.blendedFragments;
-  t.stencilFragments += st.stencilFragments;
-  t.foggedQuads += st.foggedQuads;
-  t.alphaTestedQuads += st.alphaTestedQuads;
-  t.samplesPassed += st.samplesPassed;
+  st.addToTotals(rs.totals);
 }
 
 }  // namespace gl_compat

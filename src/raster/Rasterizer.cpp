@@ -288,15 +288,7 @@ void shadeOrKeep(const RasterState& rs, const Setup& s, const RasterKey& key) {
   LocalStats st;
   core(s, *rs.fb, key, st);
   st.addTo(*rs.stats);
-  LocalStats& t = rs.totals;
-  t.quads += st.quads;
-  t.fragments += st.fragments;
-  t.written += st.written;
-  t.blendedFragments += st.blendedFragments;
-  t.stencilFragments += st.stencilFragments;
-  t.foggedQuads += st.foggedQuads;
-  t.alphaTestedQuads += st.alphaTestedQuads;
-  t.samplesPassed += st.samplesPassed;
+  st.addToTotals(rs.totals);
 }
 
 }  // namespace

@@ -91,6 +91,17 @@ struct LocalStats {
     out.lodQuads += lodQuads;
     out.mipQuads += mipQuads;
   }
+  // Adds the counters RasterState::totals keeps (the shaded-at-once ones) to t.
+  void addToTotals(LocalStats& t) const {
+    t.quads += quads;
+    t.fragments += fragments;
+    t.written += written;
+    t.blendedFragments += blendedFragments;
+    t.stencilFragments += stencilFragments;
+    t.foggedQuads += foggedQuads;
+    t.alphaTestedQuads += alphaTestedQuads;
+    t.samplesPassed += samplesPassed;
+  }
 };
 
 // A raster core: shades the pixels of s's candidate rectangle that the triangle covers. Pixel
