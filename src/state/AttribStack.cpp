@@ -94,6 +94,13 @@ void groupFields(Context& c, GLbitfield mask, AttribSnapshot& snap, Mover mv) {
       mv(s.tex.units[size_t(u)].enabled, snap.texEnabled[size_t(u)]);
       mv(s.tex.units[size_t(u)].texGen.enabled, snap.texGenEnabled[size_t(u)]);
     }
+    // The MAP1_*/MAP2_* and AUTO_NORMAL enables are "eval/enable" state (§6.1.14 table 6.31):
+    // ENABLE_BIT holds them too. They share snap.eval with EVAL_BIT; when both groups are
+    // pushed, both copy the same values.
+    EvalAttribs& ev = evalState(c).a;
+    mv(ev.map1Enabled, snap.eval.map1Enabled);
+    mv(ev.map2Enabled, snap.eval.map2Enabled);
+    mv(ev.autoNormal, snap.eval.autoNormal);
   }
   if (mask & (GL_ENABLE_BIT | GL_TRANSFORM_BIT)) mv(s.clipPlaneEnabled, snap.clipPlaneEnabled);
   if (mask & GL_TRANSFORM_BIT) {
@@ -141,7 +148,10 @@ void groupFields(Context& c, GLbitfield mask, AttribSnapshot& snap, Mover mv) {
     mv(s.clearStencil, snap.clearStencil);
     mv(s.stencil, snap.stencil);  // with STENCIL_TEST
   }
-  if (mask & GL_FOG_BIT) mv(s.fog, snap.fog);  // with the FOG enable
+  if (mask & GL_FOG_BIT) {
+    mv(s.fog, snap.fog);  // with the FOG enable
+    mv(s.colorSum, snap.colorSum);  // COLOR_SUM is fog/enable state (also in kEnableCaps)
+  }
   if (mask & GL_LINE_BIT) mv(s.lineSmooth, snap.lineSmooth);
   if (mask & GL_POINT_BIT) mv(s.pointSmooth, snap.pointSmooth);
   moveLinePointAttribs(s.lp, snap.lp, mask, mv);  // state/LinePointState.h

@@ -2,10 +2,15 @@
 // column): what one push saves of each attribute group, and the restore of the groups its mask
 // names. Groups of features that do not exist yet (line and point sizes, stipples) save the
 // parts of their state that exist (e.g. the LINE_SMOOTH enable); whoever adds such a feature
-// adds its state here too. ENABLE_BIT does not yet cover the evaluator map enables (EVAL_BIT
-// does).
+// adds its state here too. ENABLE_BIT and EVAL_BIT both hold the evaluator map enables.
 // The LIGHTi enables are restored by ENABLE_BIT as well as LIGHTING_BIT, as §6.1.14's table
 // says; the reference (Mesa 22.3.6) restores them only with LIGHTING_BIT (probed: a bug).
+// Other places where the reference's pop does not restore what the GL 1.5 tables put in a group
+// (probed, 2026-12-25; gl_compat follows the tables, conformance/cases/push_pop.cpp avoids them):
+// COLOR_SUM (fog/enable: neither FOG_BIT nor ENABLE_BIT), FOG_COORD_SRC (fog),
+// GENERATE_MIPMAP_HINT (hint); and after a glPushAttrib(CURRENT_BIT) run from a
+// COMPILE_AND_EXECUTE list, the pop restores what glGet reports but the reference keeps drawing
+// with the colour set before the pop.
 #pragma once
 #include <GL/gl.h>
 
@@ -56,6 +61,7 @@ struct AttribSnapshot {
   GLint clearStencil = 0;                            // STENCIL_BUFFER_BIT
   StencilState stencil;
   FogState fog;                                      // FOG_BIT
+  GLboolean colorSum = GL_FALSE;                     // FOG_BIT ("fog/enable", table 6.15)
   GLboolean lineSmooth = GL_FALSE, pointSmooth = GL_FALSE;  // LINE_BIT, POINT_BIT
   LinePointState lp;  // LINE_BIT, POINT_BIT, POLYGON_BIT, POLYGON_STIPPLE_BIT, ENABLE_BIT parts
   GLenum hints[7] = {};                              // HINT_BIT

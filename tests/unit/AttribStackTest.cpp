@@ -206,4 +206,44 @@ TEST_F(AttribStack, AccumListEvalAndRasterPosition) {
   EXPECT_EQ(pos[2], 0.75f);
 }
 
+// ENABLE_BIT holds the evaluator enables too (§6.1.14, table 6.31 "eval/enable"), alone as
+// well as together with EVAL_BIT.
+TEST_F(AttribStack, EnableBitHoldsTheEvaluatorEnables) {
+  glEnable(GL_MAP1_VERTEX_3);
+  glEnable(GL_AUTO_NORMAL);
+  glPushAttrib(GL_ENABLE_BIT);
+  glDisable(GL_MAP1_VERTEX_3);
+  glDisable(GL_AUTO_NORMAL);
+  glEnable(GL_MAP2_TEXTURE_COORD_2);
+  glMapGrid1f(9, 0, 1);  // EVAL_BIT state: not restored by ENABLE_BIT
+  glPopAttrib();
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+  EXPECT_TRUE(glIsEnabled(GL_MAP1_VERTEX_3));
+  EXPECT_TRUE(glIsEnabled(GL_AUTO_NORMAL));
+  EXPECT_FALSE(glIsEnabled(GL_MAP2_TEXTURE_COORD_2));
+  EXPECT_EQ(geti(GL_MAP1_GRID_SEGMENTS), 9);
+  glPushAttrib(GL_ENABLE_BIT | GL_EVAL_BIT);
+  glDisable(GL_MAP1_VERTEX_3);
+  glEnable(GL_MAP2_VERTEX_4);
+  glMapGrid1f(3, 0, 1);
+  glPopAttrib();
+  EXPECT_TRUE(glIsEnabled(GL_MAP1_VERTEX_3));
+  EXPECT_FALSE(glIsEnabled(GL_MAP2_VERTEX_4));
+  EXPECT_EQ(geti(GL_MAP1_GRID_SEGMENTS), 9);
+}
+
+// COLOR_SUM is "fog/enable" state (table 6.15): FOG_BIT restores it as well as ENABLE_BIT. (The
+// reference restores it with neither: a bug, AttribStack.h.)
+TEST_F(AttribStack, FogBitHoldsColorSum) {
+  glEnable(GL_COLOR_SUM);
+  glPushAttrib(GL_FOG_BIT);
+  glDisable(GL_COLOR_SUM);
+  glPopAttrib();
+  EXPECT_TRUE(glIsEnabled(GL_COLOR_SUM));
+  glPushAttrib(GL_ENABLE_BIT);
+  glDisable(GL_COLOR_SUM);
+  glPopAttrib();
+  EXPECT_TRUE(glIsEnabled(GL_COLOR_SUM));
+}
+
 }  // namespace
