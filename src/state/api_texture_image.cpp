@@ -15,6 +15,7 @@
 #include "state/TextureApi.h"
 #include "texture/GenerateMipmap.h"
 #include "texture/Unpack.h"
+#include "texture/UnpackColorMap.h"
 
 using namespace gl_compat;
 
@@ -59,6 +60,12 @@ bool referenceFits(int dims, int w, int h, int d, GLint internalFormat, bool sin
     D = std::max<uint64_t>(1, D / 2);
   }
   return true;
+}
+
+// MAP_COLOR applies to texture images too (§3.8.1, texture/UnpackColorMap.h): the R, G, B, A
+// maps in a row, or null when it is off.
+const PixelMapTable* uploadColorMaps(const Context& c) {
+  return c.st.pixelMode.mapColor ? &c.st.pixelMaps.maps[kMapRtoR] : nullptr;
 }
 
 bool needsMipmaps(GLenum minFilter) { return minFilter != GL_NEAREST && minFilter != GL_LINEAR; }
@@ -179,7 +186,8 @@ void texImage(int dims, GLenum target, GLint level, GLint internalFormat, GLsize
       if (dims >= 2) m.skipRows += b;
       if (dims == 3) m.skipImages += b;
     }
-    unpackImage(m, ctx->st.tex.transfer, format, type, pixels, w, h, d, t.image(level), 0, 0, 0, dims == 3);
+    unpackImageMapped(m, ctx->st.tex.transfer, uploadColorMaps(*ctx), format, type, pixels, w, h, d, t.image(level),
+                      0, 0, 0, dims == 3);
   }
   noteGenerateMipmap(*ctx, t, level);
   ctx->markDirty(kDirtyTexture);
@@ -215,8 +223,8 @@ void texSubImage(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z
   if (!subRegionOk(*img, dims, x, y, z, w, h, d)) return ctx->recordError(GL_INVALID_VALUE);
   if (GLenum e = checkFormatAgainstImage(*ctx, format, type, img->fmt.isDepth())) return ctx->recordError(e);
   if (!pixels || w == 0 || h == 0 || d == 0) return;
-  unpackImage(ctx->st.unpack, ctx->st.tex.transfer, format, type, pixels, w, dims >= 2 ? h : 1, dims == 3 ? d : 1,
-              *img, x, dims >= 2 ? y : 0, dims == 3 ? z : 0, dims == 3);
+  unpackImageMapped(ctx->st.unpack, ctx->st.tex.transfer, uploadColorMaps(*ctx), format, type, pixels, w,
+                    dims >= 2 ? h : 1, dims == 3 ? d : 1, *img, x, dims >= 2 ? y : 0, dims == 3 ? z : 0, dims == 3);
   noteGenerateMipmap(*ctx, t, level);
   ctx->markDirty(kDirtyTexture);
 }
@@ -265,7 +273,8 @@ void copyRect(Context& c, TexImage& img, int fx, int fy, int w, int h, int x0, i
     unpackImage(m, c.st.tex.transfer, GL_DEPTH_COMPONENT, GL_FLOAT, src.data(), w, h, 1, img, x0, y0, z0, false);
   } else {
     const std::vector<uint8_t> src = readColorRect(c.fb, fx, fy, w, h);
-    unpackImage(m, c.st.tex.transfer, GL_RGBA, GL_UNSIGNED_BYTE, src.data(), w, h, 1, img, x0, y0, z0, false);
+    unpackImageMapped(m, c.st.tex.transfer, uploadColorMaps(c), GL_RGBA, GL_UNSIGNED_BYTE, src.data(), w, h, 1, img,
+                      x0, y0, z0, false);
   }
 }
 

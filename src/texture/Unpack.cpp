@@ -3,6 +3,8 @@
 // on Debian's OSMesa (tests/unit/TextureUnpackTest.cpp, conformance/cases/texture_state.cpp).
 #include "texture/Unpack.h"
 
+#include "texture/UnpackColorMap.h"
+
 #include <GL/glext.h>
 
 #include <algorithm>
@@ -11,6 +13,7 @@
 
 #include "raster/Numeric.h"
 #include "state/GLState.h"
+#include "state/PixelMapState.h"
 
 namespace gl_compat {
 
@@ -182,8 +185,20 @@ ClientLayout clientLayout(const PixelStoreModes& m, int w, int h, GLenum format,
   return L;
 }
 
-void unpackImage(const PixelStoreModes& modes, const PixelTransfer& t, GLenum format, GLenum type,
-                 const void* pixels, int w, int h, int d, TexImage& img, int x0, int y0, int z0, bool threeD) {
+namespace {
+
+// MAP_COLOR's lookup of one component (§3.6.5): the index is c · (size − 1) in float, c clamped
+// first, rounded half to even as the reference rounds it (probed: (85/255) · 0.5 · 3 = 0.5
+// picks entry 0 of a 4-entry map).
+float colorMapLookup(const PixelMapTable& m, float c) {
+  c = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;  // NaN -> 0
+  const int i = int(std::nearbyint(c * float(m.size - 1)));
+  return m.v[std::clamp(i, 0, m.size - 1)];
+}
+
+void unpackWith(const PixelStoreModes& modes, const PixelTransfer& t, const PixelMapTable* maps, GLenum format,
+                GLenum type, const void* pixels, int w, int h, int d, TexImage& img, int x0, int y0, int z0,
+                bool threeD) {
   const ClientLayout L = clientLayout(modes, w, h, format, type, threeD);
   const uint8_t* base = static_cast<const uint8_t*>(pixels) + L.firstByte;
   const InternalFormat& f = img.fmt;
@@ -215,8 +230,18 @@ void unpackImage(const PixelStoreModes& modes, const PixelTransfer& t, GLenum fo
         }
         // Table 3.15: L = R, I = R; then expanded as the sampler returns it (TextureObject.h).
         uint8_t q[4];
-        for (int i = 0; i < 4; ++i)
-          q[i] = f.bits[i] ? quantize(rgba[i], f.bits[i], transfer, t.scale[i], t.bias[i]) : 0;
+        if (maps) {
+          // Scale and bias, then the lookup; the mapped value is stored as a float is.
+          for (int i = 0; i < 4; ++i) {
+            Comp mapped;
+            mapped.v = colorMapLookup(maps[i], float(rgba[i].v) * t.scale[i] + t.bias[i]);
+            mapped.isFloat = true;
+            q[i] = f.bits[i] ? quantize(mapped, f.bits[i], false, 1.0f, 0.0f) : 0;
+          }
+        } else {
+          for (int i = 0; i < 4; ++i)
+            q[i] = f.bits[i] ? quantize(rgba[i], f.bits[i], transfer, t.scale[i], t.bias[i]) : 0;
+        }
         uint8_t* out = &img.texels[(texel0 + size_t(x)) * 4];
         switch (f.base) {
           case GL_ALPHA: out[0] = out[1] = out[2] = 0; out[3] = q[3]; break;
@@ -229,6 +254,19 @@ void unpackImage(const PixelStoreModes& modes, const PixelTransfer& t, GLenum fo
       }
     }
   }
+}
+
+}  // namespace
+
+void unpackImage(const PixelStoreModes& modes, const PixelTransfer& t, GLenum format, GLenum type,
+                 const void* pixels, int w, int h, int d, TexImage& img, int x0, int y0, int z0, bool threeD) {
+  unpackWith(modes, t, nullptr, format, type, pixels, w, h, d, img, x0, y0, z0, threeD);
+}
+
+void unpackImageMapped(const PixelStoreModes& modes, const PixelTransfer& t, const PixelMapTable* rgbaMaps,
+                       GLenum format, GLenum type, const void* pixels, int w, int h, int d, TexImage& img, int x0,
+                       int y0, int z0, bool threeD) {
+  unpackWith(modes, t, rgbaMaps, format, type, pixels, w, h, d, img, x0, y0, z0, threeD);
 }
 
 void clearImage(TexImage& img) {

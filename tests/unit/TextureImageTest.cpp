@@ -445,4 +445,37 @@ TEST_F(TextureImage, GluBuild2DMipmapsSizesAndRestoresUnpack) {
             GL_TRUE);
 }
 
+// MAP_COLOR applies to uploads (§3.8.1 with §3.6.5), after scale and bias: each component picks
+// entry round(c · (size − 1)) of its map, ties to even (probed on the reference). Turning
+// MAP_COLOR off afterwards leaves the stored texels mapped.
+TEST_F(TextureImage, MapColorAppliesOnUpload) {
+  const GLfloat r[4] = {0.9f, 0.1f, 0.6f, 0.3f}, g[2] = {0.25f, 0.75f}, b[3] = {1.0f, 0.5f, 0.0f},
+                a[5] = {0.2f, 0.4f, 0.6f, 0.8f, 1.0f};
+  glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 4, r);
+  glPixelMapfv(GL_PIXEL_MAP_G_TO_G, 2, g);
+  glPixelMapfv(GL_PIXEL_MAP_B_TO_B, 3, b);
+  glPixelMapfv(GL_PIXEL_MAP_A_TO_A, 5, a);
+  const GLubyte src[8] = {144, 75, 160, 10, 85, 200, 0, 255};
+  glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, src);
+  glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+  GLubyte out[4] = {};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+  EXPECT_EQ(out[0], 153);  // 144/255 · 3 = 1.69 -> entry 2, 0.6
+  EXPECT_EQ(out[1], 64);   // 75/255 -> entry 0, 0.25
+  EXPECT_EQ(out[2], 128);  // 160/255 · 2 = 1.25 -> entry 1, 0.5
+  EXPECT_EQ(out[3], 51);   // 10/255 · 4 = 0.16 -> entry 0, 0.2
+  glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+  glPixelTransferf(GL_RED_SCALE, 0.5f);  // 85/255 · 0.5 · 3 = 0.5: the tie goes to entry 0
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, src + 4);
+  glPixelTransferf(GL_RED_SCALE, 1.0f);
+  glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+  EXPECT_EQ(out[0], 230);
+  EXPECT_EQ(out[1], 191);
+  EXPECT_EQ(out[2], 255);
+  EXPECT_EQ(out[3], 255);
+}
+
 }  // namespace
