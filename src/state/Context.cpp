@@ -309,12 +309,12 @@ void Context::draw(const VertexBatch& b) {
     }
     vertexState.materialSetups = setups.data();
     vertexState.materialOf = b.materialOf.data();
-    drawBatch(vertexState, rasterState, b);
+    drawBatch(vertexState, rasterState, b, vertexScratch.get());
     vertexState.materialSetups = nullptr;
     vertexState.materialOf = nullptr;
     return;
   }
-  drawBatch(vertexState, rasterState, b);
+  drawBatch(vertexState, rasterState, b, vertexScratch.get());
 }
 
 }  // namespace gl_compat

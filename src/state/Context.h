@@ -83,6 +83,8 @@ class Context {
 
   VertexState vertexState;
   RasterState rasterState;
+  // drawBatch's per-vertex storage, kept between draws (vertex/VertexStage.h).
+  std::shared_ptr<VertexScratch> vertexScratch = makeVertexScratch();
 
   // Display lists (src/state/dlist/): the list name space, shared with an OSMesa share
   // context, and the list being compiled between glNewList and glEndList (null otherwise).

@@ -5,22 +5,23 @@
 
 namespace gl_compat {
 
-inline void vertex4f(float x, float y, float z, float w) {
-  Context* ctx = Context::current();
-  if (!ctx || !ctx->inBeginEnd) return;  // outside glBegin/glEnd a vertex has no effect (§2.6.3)
-  VertexBatch& b = ctx->batch;
+// A vertex of the current glBegin/glEnd (ctx.inBeginEnd): the position and the current values
+// the batch records. Callers that already hold the context (glArrayElement, glDraw*) call it
+// directly rather than fetching the thread-local context again per vertex.
+inline void emitVertex(Context& ctx, float x, float y, float z, float w) {
+  VertexBatch& b = ctx.batch;
   b.pos.emplace_back(x, y, z, w);
-  b.color.push_back(ctx->st.current.color);
-  for (int u = 0; u < b.texUnits; ++u) b.tex.push_back(ctx->st.current.texCoord[u]);
+  b.color.push_back(ctx.st.current.color);
+  for (int u = 0; u < b.texUnits; ++u) b.tex.push_back(ctx.st.current.texCoord[u]);
   if (b.hasNormals) {
-    const float* n = ctx->st.current.normal;
+    const float* n = ctx.st.current.normal;
     b.normal.push_back(Vec3f{n[0], n[1], n[2]});
   }
   if (!b.materials.empty()) b.materialOf.push_back(uint16_t(b.materials.size() / 2 - 1));
   // The secondary colour and the fog coordinate per vertex only when a stage reads them (colour
   // sum with lighting off, §3.9; fog from FOG_COORD, §3.10). Neither can change inside
   // glBegin/glEnd, nor between the merged GL_QUADS batches (a change flushes them first).
-  const GLState& s = ctx->st;
+  const GLState& s = ctx.st;
   if (s.colorSum && !s.light.lighting) b.secondary.push_back(s.current.secondaryColor);
   if (s.fog.enabled && s.fog.coordSrc == GL_FOG_COORD) b.fogCoord.push_back(s.current.fogCoord);
   // Edge flags (§2.6.2) only once one is false: until then every edge is a boundary edge.
@@ -28,6 +29,11 @@ inline void vertex4f(float x, float y, float z, float w) {
     b.edgeFlag.resize(b.pos.size() - 1, 1);
     b.edgeFlag.push_back(s.current.edgeFlag ? 1 : 0);
   }
+}
+inline void vertex4f(float x, float y, float z, float w) {
+  Context* ctx = Context::current();
+  if (!ctx || !ctx->inBeginEnd) return;  // outside glBegin/glEnd a vertex has no effect (§2.6.3)
+  emitVertex(*ctx, x, y, z, w);
 }
 inline void color4f(float r, float g, float b, float a) {
   if (Context* ctx = Context::current()) {

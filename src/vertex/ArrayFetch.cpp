@@ -56,6 +56,17 @@ float convert(const uint8_t* p, GLenum type, bool normalized, bool imm) {
   }
 }
 
+// readElement with the common case inline: float data inside the array's extent is copied as
+// it is (convert() returns a GL_FLOAT component unchanged), without a call and a type switch
+// per component.
+inline void fetch(const ResolvedArray& a, size_t i, float* v, bool imm = false) {
+  if (a.type == GL_FLOAT && i < a.count) {
+    std::memcpy(v, a.base + i * a.stride, size_t(a.size) * sizeof(float));
+    return;
+  }
+  readElement(a, i, v, imm);
+}
+
 }  // namespace
 
 bool resolveArrays(const VertexArrayState& va, ResolvedArrays* out) {
@@ -110,32 +121,32 @@ void arrayElement(Context& ctx, const ResolvedArrays& r, size_t i) {
     const int u = __builtin_ctz(m);
     const ResolvedArray& a = r.a[kArrTexCoord0 + u];
     v[1] = 0.0f, v[2] = 0.0f, v[3] = 1.0f;
-    readElement(a, i, v);
+    fetch(a, i, v);
     cur.texCoord[u] = Vec4(v[0], v[1], v[2], v[3]);
   }
   if (en & (1u << kArrNormal)) {
-    readElement(r.a[kArrNormal], i, v, imm);
+    fetch(r.a[kArrNormal], i, v, imm);
     cur.normal[0] = v[0], cur.normal[1] = v[1], cur.normal[2] = v[2];
   }
   if (en & (1u << kArrColor)) {
     v[3] = 1.0f;
-    readElement(r.a[kArrColor], i, v, imm);
+    fetch(r.a[kArrColor], i, v, imm);
     cur.color = Vec4(v[0], v[1], v[2], v[3]);
     if (ctx.st.light.colorMaterial) ctx.st.light.trackColor(cur.color);
   }
   // Secondary colour (alpha stays 1, GL 1.4 §2.7) and fog coordinate (§2.7, §3.10).
   if (en & (1u << kArrSecondaryColor)) {
-    readElement(r.a[kArrSecondaryColor], i, v, imm);
+    fetch(r.a[kArrSecondaryColor], i, v, imm);
     cur.secondaryColor = Vec4(v[0], v[1], v[2], 1.0f);
   }
   if (en & (1u << kArrFogCoord)) {
-    readElement(r.a[kArrFogCoord], i, v);
+    fetch(r.a[kArrFogCoord], i, v);
     cur.fogCoord = v[0];
   }
   if (en & 1u) {
     v[1] = 0.0f, v[2] = 0.0f, v[3] = 1.0f;
-    readElement(r.a[kArrVertex], i, v);
-    vertex4f(v[0], v[1], v[2], v[3]);
+    fetch(r.a[kArrVertex], i, v);
+    if (ctx.inBeginEnd) emitVertex(ctx, v[0], v[1], v[2], v[3]);  // else no effect (§2.6.3)
   }
 }
 

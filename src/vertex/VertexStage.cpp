@@ -65,49 +65,126 @@ GL_COMPAT_FMA_CLONES [[gnu::noinline]] Vec4 transformFused(const Mat4& m, const 
 
 // window = fma(ndc, scale, offset), ndc = clip * (1/w); out of line, which also keeps
 // toWindow, and the triangle() it is inlined into, small.
-GL_COMPAT_FMA_CLONES [[gnu::noinline]] void viewportFused(WinVertex& w, const Vec4& clip, float oow,
+GL_COMPAT_FMA_CLONES [[gnu::noinline]] void viewportFused(float& x, float& y, float& z, const Vec4& clip, float oow,
                                                           const float* scale, const float* offset) {
-  w.x = std::fma(clip.x * oow, scale[0], offset[0]);
-  w.y = std::fma(clip.y * oow, scale[1], offset[1]);
-  w.z = std::fma(clip.z * oow, scale[2], offset[2]);
+  x = std::fma(clip.x * oow, scale[0], offset[0]);
+  y = std::fma(clip.y * oow, scale[1], offset[1]);
+  z = std::fma(clip.z * oow, scale[2], offset[2]);
 }
+
+// A vertex of a filled-triangle draw, as the assembler keeps it: 48 bytes where a ClipVertex
+// takes 280 (it carries every clip distance and eight texture units). The clip distances are
+// recomputed, and a ClipVertex rebuilt, only for the triangles that need clipping; window
+// coordinates are computed once per vertex (a strip or fan vertex serves up to three
+// triangles). The attributes a draw may not have live in VertexScratch::extra.
+struct LeanVertex {
+  Vec4 clip;
+  float win[4];  // x, y, z, 1/w (the window coordinates of toWindow); only when outMask is 0
+  float color[4];
+};
+
+}  // namespace
+
+// Per-vertex storage of drawBatch, kept by the context between draws (Context::vertexScratch):
+// a fresh std::vector per draw meant 280 bytes per vertex allocated, zeroed and faulted in every
+// time (list_bench: 300k vertices, 127k page faults per 6 frames; more system time than user).
+struct VertexScratch {
+  std::vector<ClipVertex> verts;
+  std::vector<uint32_t> outMask;
+  std::vector<LeanVertex> lean;
+  std::vector<float> extra;
+};
+
+std::shared_ptr<VertexScratch> makeVertexScratch() { return std::make_shared<VertexScratch>(); }
+
+namespace {
 
 struct Assembler {
   const VertexState& vs;
   const RasterState& rs;
-  std::vector<ClipVertex> verts;
-  std::vector<uint32_t> outMask;  // bit p: outside plane p; bit 31: non-finite
+  std::vector<ClipVertex>& verts;  // lines, points and polygon modes (load(b, false))
+  std::vector<uint32_t>& outMask;  // bit p: outside plane p; bit 31: non-finite
+  // Filled triangles (load(b, true)): one LeanVertex per vertex, and per vertex extraStride
+  // floats of the attributes the draw has, at these offsets (-1: absent): the back colour
+  // (two-sided lighting), the secondary colours (colour sum; back: two-sided), the fog
+  // coordinate, and 4 per texture unit up to the highest of vs.texUnits.
+  std::vector<LeanVertex>& leanVerts;
+  std::vector<float>& extra;
+  bool lean = false;
+  int offBack = -1, offSpec = -1, offBackSpec = -1, offFog = -1, offTex = -1, extraStride = 0;
+  const VertexBatch* batch = nullptr;
   int numPlanes;
   bool anyClipped = false;  // some vertex lies outside a clip plane (or is not finite)
   const uint8_t* edgeFlags = nullptr;  // VertexBatch::edgeFlag (polygon modes), null: all true
   size_t edgeFlagCount = 0;
 
-  Assembler(const VertexState& v, const RasterState& r) : vs(v), rs(r), numPlanes(kFrustumPlanes + v.numUserPlanes) {}
+  Assembler(const VertexState& v, const RasterState& r, VertexScratch& s)
+      : vs(v), rs(r), verts(s.verts), outMask(s.outMask), leanVerts(s.lean), extra(s.extra),
+        numPlanes(kFrustumPlanes + v.numUserPlanes) {}
 
-  void load(const VertexBatch& b) {
+  bool twoSided() const { return vs.lighting && vs.light.twoSide; }
+
+  void load(const VertexBatch& b, bool leanRecords) {
+    batch = &b;
+    lean = leanRecords;
+    if (lean) {
+      int at = 0;
+      auto take = [&at](bool on, int floats) { return on ? (at += floats) - floats : -1; };
+      offBack = take(twoSided(), 4);
+      offSpec = take(vs.colorSum, 3);
+      offBackSpec = take(vs.colorSum && twoSided(), 3);
+      offFog = take(vs.fog, 1);
+      offTex = take(vs.texUnits != 0, 4 * (32 - __builtin_clz(unsigned(vs.texUnits) | 1u)));
+      extraStride = at;
+    }
     if (vs.llvmpipeArithmetic) loadAs<true>(b);
     else loadAs<false>(b);
   }
+
+  // User clip distances (eye space, §2.12) of an object-space position.
+  void userDistances(const Vec4& pos, float* d) const {
+    const Vec4 eye = transform(vs.modelview, pos);
+    for (int p = 0; p < vs.numUserPlanes; ++p) {
+      const Vec4& pl = vs.userPlane[p];
+      d[kFrustumPlanes + p] = pl.x * eye.x + pl.y * eye.y + pl.z * eye.z + pl.w * eye.w;
+    }
+  }
+
+  // Window x, y, z and 1/w of clip coordinates (§2.11); `generated`: made by the clipper.
+  void windowOf(const Vec4& clip, bool generated, float& x, float& y, float& z, float& oow) const {
+    oow = 1.0f / clip.w;
+    if (vs.llvmpipeArithmetic && !generated) {
+      viewportFused(x, y, z, clip, oow, vs.vpScale, vs.vpOffset);
+    } else {
+      x = clip.x * oow * vs.vpScale[0] + vs.vpOffset[0];
+      y = clip.y * oow * vs.vpScale[1] + vs.vpOffset[1];
+      z = clip.z * oow * vs.vpScale[2] + vs.vpOffset[2];
+    }
+  }
+
   template <bool Fused>
   void loadAs(const VertexBatch& b) {
     const size_t n = b.pos.size();
-    verts.resize(n);
     outMask.resize(n);
+    if (lean) {
+      leanVerts.resize(n);
+      extra.resize(n * size_t(extraStride));
+    } else {
+      verts.resize(n);
+    }
+    ClipVertex leanTmp;  // lean: each vertex is computed here, then the parts the draw has kept
     for (size_t i = 0; i < n; ++i) {
-      ClipVertex& cv = verts[i];
+      ClipVertex& cv = lean ? leanTmp : verts[i];
+      // The scratch is reused between draws: start a full record from zeros, as a fresh vector
+      // gave (a lean one copies out only what is computed below).
+      if (!lean) cv = ClipVertex{};
       cv.generated = false;
       // Unfused, ((m0·x + m1·y) + m2·z) + m3·w, in both numerics: the reference's vertex shader
       // does not fuse the MVP transform (probed: fused misses up to 474 of 648 depth values of
       // conformance depth_probe_transform_unfused; this order misses none).
       cv.clip = transform(vs.mvp, b.pos[i]);
       frustumDistances(cv.clip, cv.dist);
-      if (vs.numUserPlanes) {
-        const Vec4 eye = transform(vs.modelview, b.pos[i]);
-        for (int p = 0; p < vs.numUserPlanes; ++p) {
-          const Vec4& pl = vs.userPlane[p];
-          cv.dist[kFrustumPlanes + p] = pl.x * eye.x + pl.y * eye.y + pl.z * eye.z + pl.w * eye.w;
-        }
-      }
+      if (vs.numUserPlanes) userDistances(b.pos[i], cv.dist);
       // The eye position and normal only when lighting or a generated coordinate needs them;
       // the reference computes the eye position unfused (probed, TexGen.h).
       Vec4 eye(0.0f);
@@ -178,20 +255,79 @@ struct Assembler {
         m |= 1u << 31;
       outMask[i] = m;
       anyClipped |= m != 0;
+      if (lean) {
+        LeanVertex& lv = leanVerts[i];
+        lv.clip = cv.clip;
+        for (int c = 0; c < 4; ++c) lv.color[c] = cv.color[c];
+        if (m == 0) windowOf(cv.clip, false, lv.win[0], lv.win[1], lv.win[2], lv.win[3]);
+        float* e = extra.data() + i * size_t(extraStride);
+        if (offBack >= 0)
+          for (int c = 0; c < 4; ++c) e[offBack + c] = cv.back[c];
+        if (offSpec >= 0)
+          for (int c = 0; c < 3; ++c) e[offSpec + c] = cv.spec[c];
+        if (offBackSpec >= 0)
+          for (int c = 0; c < 3; ++c) e[offBackSpec + c] = cv.backSpec[c];
+        if (offFog >= 0) e[offFog] = cv.fogc;
+        for (unsigned tm = vs.texUnits; tm; tm &= tm - 1) {
+          const int u = __builtin_ctz(tm);
+          float* t = e + offTex + 4 * u;
+          t[0] = cv.tex[u].x, t[1] = cv.tex[u].y, t[2] = cv.tex[u].z, t[3] = cv.tex[u].w;
+        }
+      }
     }
+  }
+
+  // ---- Lean records (filled triangles).
+  const float* extraOf(size_t i) const { return extra.data() + i * size_t(extraStride); }
+  // The window vertex of an unclipped lean vertex: what toWindow gives for its ClipVertex.
+  void leanWindow(size_t i, WinVertex& w) const {
+    const LeanVertex& lv = leanVerts[i];
+    w.x = lv.win[0], w.y = lv.win[1], w.z = lv.win[2], w.oow = lv.win[3];
+    for (int k = 0; k < 4; ++k) w.color[k] = lv.color[k];
+    const float* e = extraOf(i);
+    if (vs.colorSum)
+      for (int k = 0; k < 3; ++k) w.spec[k] = e[offSpec + k];
+    if (vs.fog) w.fogc = e[offFog];
+    for (unsigned m = vs.texUnits; m; m &= m - 1) {
+      const int u = __builtin_ctz(m);
+      for (int k = 0; k < 4; ++k) w.tex[u][k] = e[offTex + 4 * u + k];
+    }
+  }
+  void leanUseBack(WinVertex& w, size_t i) const {
+    const float* e = extraOf(i);
+    for (int k = 0; k < 4; ++k) w.color[k] = e[offBack + k];
+    if (vs.colorSum)
+      for (int k = 0; k < 3; ++k) w.spec[k] = e[offBackSpec + k];
+  }
+  // The full ClipVertex of lean vertex i, for the clipper: the same values load computed (the
+  // clip distances recomputed by the same code), zeros where a fresh record had zeros.
+  void clipVertexOf(size_t i, ClipVertex& cv) const {
+    const LeanVertex& lv = leanVerts[i];
+    cv = ClipVertex{};
+    cv.generated = false;
+    cv.clip = lv.clip;
+    frustumDistances(cv.clip, cv.dist);
+    if (vs.numUserPlanes) userDistances(batch->pos[i], cv.dist);
+    for (int c = 0; c < 4; ++c) cv.color[c] = lv.color[c];
+    const float* e = extraOf(i);
+    if (offBack >= 0)
+      for (int c = 0; c < 4; ++c) cv.back[c] = e[offBack + c];
+    if (offSpec >= 0)
+      for (int c = 0; c < 3; ++c) cv.spec[c] = e[offSpec + c];
+    if (offBackSpec >= 0)
+      for (int c = 0; c < 3; ++c) cv.backSpec[c] = e[offBackSpec + c];
+    if (offFog >= 0) cv.fogc = e[offFog];
+    for (unsigned m = vs.texUnits; m; m &= m - 1) {
+      const int u = __builtin_ctz(m);
+      const float* t = e + offTex + 4 * u;
+      cv.tex[u] = Vec4(t[0], t[1], t[2], t[3]);
+    }
+    cv.pointSize = 0.0f;  // filled triangles: load's value for them
   }
 
   WinVertex toWindow(const ClipVertex& c) const {
     WinVertex w;
-    const float oow = 1.0f / c.clip.w;
-    if (vs.llvmpipeArithmetic && !c.generated) {
-      viewportFused(w, c.clip, oow, vs.vpScale, vs.vpOffset);
-    } else {
-      w.x = c.clip.x * oow * vs.vpScale[0] + vs.vpOffset[0];
-      w.y = c.clip.y * oow * vs.vpScale[1] + vs.vpOffset[1];
-      w.z = c.clip.z * oow * vs.vpScale[2] + vs.vpOffset[2];
-    }
-    w.oow = oow;
+    windowOf(c.clip, c.generated, w.x, w.y, w.z, w.oow);
     for (int k = 0; k < 4; ++k) w.color[k] = c.color[k];
     if (vs.colorSum)
       for (int k = 0; k < 3; ++k) w.spec[k] = c.spec[k];
@@ -239,25 +375,37 @@ struct Assembler {
       ++rs.stats->trianglesDegenerate;
       return;
     }
-    const float* flat = verts[prov].color;
-    const float* flatSpec = verts[prov].spec;
-    const bool twoSide = vs.lighting && vs.light.twoSide;
+    // The provoking vertex's colours (lean records: filled triangles only). A secondary colour
+    // the draw does not carry reads as zeros, as the zeroed ClipVertex gave.
+    static constexpr float kZero[4] = {0, 0, 0, 0};
+    const float* pe = extraOf(prov);
+    const float* flat = leanVerts[prov].color;
+    const float* flatSpec = offSpec >= 0 ? pe + offSpec : kZero;
+    const bool twoSide = twoSided();
+    const float* flatBack = twoSide ? pe + offBack : nullptr;
+    const float* flatBackSpec = offBackSpec >= 0 ? pe + offBackSpec : kZero;
     if ((m0 | m1 | m2) == 0) {
-      WinVertex a = toWindow(verts[i0]), b = toWindow(verts[i1]), c = toWindow(verts[i2]);
+      WinVertex a, b, c;
+      leanWindow(i0, a);
+      leanWindow(i1, b);
+      leanWindow(i2, c);
       if (twoSide && showsBack(a, b, c)) {
-        useBack(a, verts[i0]);
-        useBack(b, verts[i1]);
-        useBack(c, verts[i2]);
-        flat = verts[prov].back;
-        flatSpec = verts[prov].backSpec;
+        leanUseBack(a, i0);
+        leanUseBack(b, i1);
+        leanUseBack(c, i2);
+        flat = flatBack;
+        flatSpec = flatBackSpec;
       }
       rasterTriangle(rs, a, b, c, flat, flatSpec);
       return;
     }
     if (m0 & m1 & m2) return;  // wholly outside one plane
     ++rs.stats->trianglesClipped;
-    clipAndDraw(verts[i0], verts[i1], verts[i2], m0 | m1 | m2, flat, twoSide ? verts[prov].back : nullptr, flatSpec,
-                verts[prov].backSpec);
+    ClipVertex a, b, c;
+    clipVertexOf(i0, a);
+    clipVertexOf(i1, b);
+    clipVertexOf(i2, c);
+    clipAndDraw(a, b, c, m0 | m1 | m2, flat, flatBack, flatSpec, flatBackSpec);
   }
 
   // A point is clipped by its centre alone: outside any plane, it is dropped whole; inside, all
@@ -576,23 +724,24 @@ void drawUnfilled(Assembler& as, const VertexBatch& batch) {
 
 }  // namespace
 
-void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch) {
+void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch, VertexScratch* scratch) {
   const size_t n = batch.pos.size();
-  Assembler as(vs, rs);
+  VertexScratch local;
+  Assembler as(vs, rs, scratch ? *scratch : local);
   ++rs.stats->draws;
   if (vs.unfilled.active && batch.mode >= GL_TRIANGLES && batch.mode <= GL_POLYGON) {
-    as.load(batch);
+    as.load(batch, false);
     drawUnfilled(as, batch);
     finishRaster(rs);
     return;
   }
   switch (batch.mode) {
     case GL_TRIANGLES:
-      as.load(batch);
+      as.load(batch, true);
       for (size_t i = 0; i + 2 < n; i += 3) as.triangle(i, i + 1, i + 2, i + 2);
       break;
     case GL_TRIANGLE_STRIP:
-      as.load(batch);
+      as.load(batch, true);
       // Odd triangles swap their first two vertices to keep the winding; the last vertex
       // stays last, and is the provoking one.
       for (size_t i = 0; i + 2 < n; ++i) {
@@ -601,11 +750,11 @@ void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& 
       }
       break;
     case GL_TRIANGLE_FAN:
-      as.load(batch);
+      as.load(batch, true);
       for (size_t i = 1; i + 1 < n; ++i) as.triangle(0, i, i + 1, i + 1);
       break;
     case GL_QUADS:
-      as.load(batch);
+      as.load(batch, true);
       // llvmpipe (Mesa 22.3.6) splits along v0–v2 when it draws the quads itself; when any
       // vertex of the draw needs clipping, the draw module's pipeline splits every quad of
       // that draw along v1–v3 (measured; SPEC_NOTES 0), as it splits indexed quads always
@@ -621,7 +770,7 @@ void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& 
       }
       break;
     case GL_QUAD_STRIP:
-      as.load(batch);
+      as.load(batch, true);
       // Quad (v0, v1, v3, v2), split along v0–v3; the last vertex (v3) provokes.
       for (size_t i = 0; i + 3 < n; i += 2) {
         as.triangle(i, i + 1, i + 3, i + 3);
@@ -629,21 +778,21 @@ void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& 
       }
       break;
     case GL_POLYGON:
-      as.load(batch);
+      as.load(batch, true);
       // A fan around v0; the first vertex provokes (gallium, SPEC_NOTES 5.5).
       for (size_t i = 1; i + 1 < n; ++i) as.triangle(i, i + 1, 0, 0);
       break;
     case GL_POINTS:
-      as.load(batch);
+      as.load(batch, false);
       for (size_t i = 0; i < n; ++i) as.point(i);
       break;
     case GL_LINES:
-      as.load(batch);
+      as.load(batch, false);
       for (size_t i = 0; i + 1 < n; i += 2) as.line(i, i + 1, true);
       break;
     case GL_LINE_STRIP:
     case GL_LINE_LOOP:
-      as.load(batch);
+      as.load(batch, false);
       // Each segment is set up on its own, its first vertex as v1 (findings §1.3); a loop closes
       // with (v_{n-1}, v0), also when n = 2 (measured). The stipple restarts at the first one.
       for (size_t i = 0; i + 1 < n; ++i) as.line(i, i + 1, i == 0);

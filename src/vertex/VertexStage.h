@@ -5,6 +5,7 @@
 #pragma once
 #include <GL/gl.h>
 
+#include <memory>
 #include <vector>
 
 #include "raster/LineSetup.h"
@@ -125,6 +126,12 @@ struct VertexState {
   } unfilled;
 };
 
-void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch);
+// Per-vertex storage a caller keeps between draws (VertexStage.cpp), so that a draw does not
+// allocate it afresh; null: drawBatch uses storage of its own for this draw.
+struct VertexScratch;
+std::shared_ptr<VertexScratch> makeVertexScratch();
+
+void drawBatch(const VertexState& vs, const RasterState& rs, const VertexBatch& batch,
+               VertexScratch* scratch = nullptr);
 
 }  // namespace gl_compat

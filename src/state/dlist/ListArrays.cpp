@@ -242,7 +242,7 @@ void replay_ArrayDraw(ListReader& r, int) {
       if (ctx->st.light.colorMaterial) ctx->st.light.trackColor(cur.color);
     }
     const float x = next(), y = next(), z = next(), w = next();
-    vertex4f(x, y, z, w);
+    emitVertex(*ctx, x, y, z, w);  // inside the batch begun above
   }
   ctx->inBeginEnd = false;
   ctx->flushBatch();
