@@ -1108,3 +1108,95 @@ CONF_CASE(push_pop_display_list, "push-pop display-lists", 64, 64) {
   rect(24, 48, 40, 60);  // blue, not blended
   recErr("final_error");
 }
+
+// TEXTURE_BIT with the other targets and object parameters: a 3D binding on unit 1 and a cube
+// map binding on unit 2, the LOD range, base and max level, priority, GENERATE_MIPMAP, wrap R,
+// compare mode and depth mode of the bound objects; a texture deleted between push and pop is
+// bound again by name with its saved parameters (the reference makes it a new, empty object).
+CONF_CASE(push_pop_texture_objects, "push-pop tex-cube tex-state", 64, 64) {
+  conf::pixelOrtho(64, 64);
+  GLuint t[4];
+  glGenTextures(4, t);
+  GLubyte texels[2 * 2 * 2 * 4];
+  for (int i = 0; i < 32; ++i) texels[i] = GLubyte(i * 8 + 3);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_3D, t[0]);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  glTexParameterf(GL_TEXTURE_3D, GL_TEXTURE_MIN_LOD, -2.0f);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 3);
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, t[1]);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameterf(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_PRIORITY, 0.25f);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, t[2]);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 5.0f);
+  glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_FALSE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_NONE);
+  glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE);
+  glEnable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glPushAttrib(GL_TEXTURE_BIT);
+  glActiveTexture(GL_TEXTURE1);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_REPEAT);
+  glTexParameterf(GL_TEXTURE_3D, GL_TEXTURE_MIN_LOD, 1.0f);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 7);
+  glBindTexture(GL_TEXTURE_3D, t[3]);
+  glActiveTexture(GL_TEXTURE2);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameterf(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_PRIORITY, 0.75f);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 1);
+  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 2.0f);
+  glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_ALPHA);
+  glDeleteTextures(1, &t[1]);  // the cube map bound on unit 2 at the push
+  conf::record("cube_deleted_is_texture", glIsTexture(t[1]));
+  glPopAttrib();
+  recErr("error");
+  conf::record("cube_after_pop_is_texture", glIsTexture(t[1]));
+  GLint v = -1;
+  GLfloat f = -1;
+  glActiveTexture(GL_TEXTURE1);
+  glGetIntegerv(GL_TEXTURE_BINDING_3D, &v);
+  conf::record("unit1_binding_3d_is_t0", v == GLint(t[0]));
+  glGetTexParameteriv(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, &v);
+  conf::record("t0_wrap_r", v);
+  glGetTexParameterfv(GL_TEXTURE_3D, GL_TEXTURE_MIN_LOD, &f);
+  conf::record("t0_min_lod", f);
+  glGetTexParameteriv(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, &v);
+  conf::record("t0_max_level", v);
+  glBindTexture(GL_TEXTURE_3D, t[3]);
+  glGetTexParameteriv(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, &v);
+  conf::record("t3_max_level", v);  // bound only inside the push: untouched by the pop
+  glBindTexture(GL_TEXTURE_3D, t[0]);
+  glActiveTexture(GL_TEXTURE2);
+  glGetIntegerv(GL_TEXTURE_BINDING_CUBE_MAP, &v);
+  conf::record("unit2_binding_cube_is_t1", v == GLint(t[1]));
+  glGetTexParameteriv(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, &v);
+  conf::record("t1_mag", v);
+  glGetTexParameterfv(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_PRIORITY, &f);
+  conf::record("t1_priority", f);
+  glActiveTexture(GL_TEXTURE0);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, &v);
+  conf::record("t2_base_level", v);
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, &f);
+  conf::record("t2_max_lod", f);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, &v);
+  conf::record("t2_generate_mipmap", v);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, &v);
+  conf::record("t2_compare_mode", v);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, &v);
+  conf::record("t2_depth_mode", v);
+  // BASE_LEVEL back to 0 keeps the 2x2 image complete: drawn nearest, replaced.
+  texRect(8, 8, 56, 56);
+  recErr("final_error");
+  glDeleteTextures(4, t);
+}
