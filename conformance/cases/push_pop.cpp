@@ -1200,3 +1200,43 @@ CONF_CASE(push_pop_texture_objects, "push-pop tex-cube tex-state", 64, 64) {
   recErr("final_error");
   glDeleteTextures(4, t);
 }
+
+// Bad use of the client stack: glPushClientAttrib / glPopClientAttrib between glBegin and glEnd
+// are INVALID_OPERATION and change nothing; a push of mask 0 (client or server) still takes a
+// level; pops met while compiling a list run at once (§5.4), so the third of three on a stack of
+// two is STACK_UNDERFLOW at compile time, while a compiled glPopAttrib raises nothing until run.
+CONF_CASE(push_pop_client_errors, "push-pop state display-lists", 8, 8) {
+  glBegin(GL_TRIANGLES);
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+  glEnd();
+  recErr("push_in_begin");
+  recI("depth_after_push_in_begin", GL_CLIENT_ATTRIB_STACK_DEPTH);
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+  glBegin(GL_TRIANGLES);
+  glPopClientAttrib();
+  glEnd();
+  recErr("pop_in_begin");
+  recI("depth_after_pop_in_begin", GL_CLIENT_ATTRIB_STACK_DEPTH);
+  glPushClientAttrib(0);
+  recErr("push_zero_error");
+  recI("depth_after_push_zero", GL_CLIENT_ATTRIB_STACK_DEPTH);
+  glPushAttrib(0);
+  recErr("push_attrib_zero_error");
+  recI("attrib_depth_after_push_zero", GL_ATTRIB_STACK_DEPTH);
+  glPopAttrib();
+  recI("attrib_depth_after_pop", GL_ATTRIB_STACK_DEPTH);
+  const GLuint l = glGenLists(1);
+  glNewList(l, GL_COMPILE);
+  glPopAttrib();  // compiled: no error yet
+  glEndList();
+  recErr("compile_pop_attrib");
+  glNewList(l, GL_COMPILE);
+  glPopClientAttrib();
+  glPopClientAttrib();
+  glPopClientAttrib();  // executed now, on an empty stack
+  glEndList();
+  recErr("compile_pop_client");
+  recI("client_depth_end", GL_CLIENT_ATTRIB_STACK_DEPTH);
+  glCallList(l);  // the list was recompiled without the client pops: it holds nothing
+  recErr("call_after_recompile");
+}
