@@ -674,7 +674,9 @@ CONF_CASE(push_pop_enable_bit, "push-pop eval blend", 64, 64) {
   recI("blend_dst", GL_BLEND_DST);
   recI("depth_func", GL_DEPTH_FUNC);
   recF("color", GL_CURRENT_COLOR, 4);
-  // Draw with only what this picture needs left on.
+  // Draw with only what this picture needs left on. The restored DEPTH_TEST with the NEVER
+  // set inside the push would reject everything: ALWAYS.
+  glDepthFunc(GL_ALWAYS);
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisable(GL_CLIP_PLANE1);
   glDisable(GL_TEXTURE_3D);

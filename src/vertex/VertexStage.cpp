@@ -494,38 +494,11 @@ struct Assembler {
     // it: an edge along a clip plane is not a polygon edge (not probed; findings §7.3).
     ClipVertex bufA[kMaxPolyVerts], bufB[kMaxPolyVerts];
     bool fa[kMaxPolyVerts], fb[kMaxPolyVerts];
-    ClipVertex *in = bufA, *out = bufB;
-    bool *fin = fa, *fout = fb;
+    ClipVertex* in = bufA;
+    bool* fin = fa;
     in[0] = verts[i0], in[1] = verts[i1], in[2] = verts[i2];
     fin[0] = ef & 1u, fin[1] = ef & 2u, fin[2] = ef & 4u;
-    int n = 3;
-    const uint32_t planes = m0 | m1 | m2;
-    for (int p = 0; p < numPlanes && n >= 3; ++p) {
-      if (!(planes & (1u << p))) continue;
-      int m = 0;
-      for (int i = 0; i < n; ++i) {
-        const int j = (i + 1) % n;
-        const ClipVertex& prev = in[i];
-        const ClipVertex& cur = in[j];
-        const float dc = cur.dist[p], dp = prev.dist[p];
-        if (!(dp < 0.0f)) {
-          fout[m] = fin[i];
-          out[m++] = prev;
-        }
-        if ((dc < 0.0f) != (dp < 0.0f)) {
-          if (dc < 0.0f) {
-            fout[m] = false;  // from the exit point along the plane
-            lerp(out[m++], dc / (dc - dp), cur, prev);
-          } else {
-            fout[m] = fin[i];  // from the entry point along prev -> cur
-            lerp(out[m++], dp / (dp - dc), prev, cur);
-          }
-        }
-      }
-      std::swap(in, out);
-      std::swap(fin, fout);
-      n = m;
-    }
+    const int n = clipPolygon<true>(in, bufB, fin, fb, m0 | m1 | m2);
     if (n < 3) return;
     WinVertex w[kMaxPolyVerts];
     for (int i = 0; i < n; ++i) w[i] = toWindow(in[i]);
@@ -602,35 +575,125 @@ struct Assembler {
     }
   }
 
-  // Sutherland–Hodgman, one plane at a time in the reference's order. A new vertex lies at
-  // t = d_out / (d_out - d_in) from the outside vertex; position and every attribute are
-  // lerped linearly in clip space with that t (SPEC_NOTES 5.7).
-  // flatBack: the provoking vertex's back colour when two-sided lighting is on, else null.
-  void clipAndDraw(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, uint32_t planes,
-                   const float* flat, const float* flatBack, const float* flatSpec, const float* flatBackSpec) {
-    ClipVertex bufA[kMaxPolyVerts], bufB[kMaxPolyVerts];
-    ClipVertex* in = bufA;
-    ClipVertex* out = bufB;
-    in[0] = a;
-    in[1] = b;
-    in[2] = c;
+  // ---- The polygon clipper (GL 1.5 §2.12, SPEC_NOTES 5.7), shared by filled triangles and the
+  // polygon modes. Sutherland–Hodgman, one plane at a time in the reference's order; in/out by
+  // the float clip distances. A new vertex where edge (o outside, i inside) crosses plane p is
+  // lerped in clip space, every attribute with the same t, from the end NEARER the plane:
+  // o + t·(i − o) with t = d_o/(d_o − d_i) when −d_o < d_i, else i + t·(o − i) with t =
+  // d_i/(d_i − d_o) (the reference's draw module does so), the new vertex's frustum distances
+  // taken from its position (lerp). So t <= 1/2 and no far vertex is subtracted from a near one.
+  // Measured on the issue-5 scenes (tests/stress/ExtremeCoordStressTest.cpp,
+  // GrazingPlaneStressTest.cpp) with this float path alone: the reference's own figures — the
+  // 10^9 px quad 2,048 of 4,096 pixels, the 10^7:1 grazing plane missing its right wedge (448
+  // px), near-eye triangles reaching 10^6–10^9 exact; lerping from the outside end with lerped
+  // distances gave 0, 896 (both wedges) and 17,668 missing + 1,074 wild pixels.
+  //
+  // Float rounding still breaks down when both ends lie far out on either side of the plane
+  // (t near 1/2, a result much smaller than the ends: a 10^9 px quad, a plane whose near corners
+  // are at x = ±10^7 w): the float sum cancels, and the reference draws such vertices tens of
+  // pixels off (issue 5). So each vertex also carries its clip position and distances in double
+  // (ClipShadow), lerped from the double ends by the same rule; where the float vertex strays
+  // from its double shadow by more than kClipTolPx window pixels, relative to its own size
+  // (|Δ| > tol·max|x,y,z,w|: a vertex far outside is allowed its own rounding, which moves the
+  // final polygon no more than that), the float vertex is replaced by the rounded shadow. The
+  // choice depends only on the two ends, so triangles sharing an edge make the same vertex on it
+  // (watertight). Ordinary clipping never strays that far (t <= 1/2 keeps the error within a few
+  // float ulps of the ends), so the reference's float vertices are kept bit for bit there.
+  struct ClipShadow {
+    double clip[4];
+    double dist[kMaxPlanes];
+  };
+  static constexpr double kClipTolPx = 1.0 / 512;
+
+  void shadowOf(const ClipVertex& v, ClipShadow& s) const {
+    s.clip[0] = v.clip.x, s.clip[1] = v.clip.y, s.clip[2] = v.clip.z, s.clip[3] = v.clip.w;
+    // Frustum distances exactly (float clip coordinates: the double differences are exact).
+    s.dist[0] = s.clip[3] - s.clip[0], s.dist[1] = s.clip[3] + s.clip[0];
+    s.dist[2] = s.clip[3] - s.clip[1], s.dist[3] = s.clip[3] + s.clip[1];
+    s.dist[4] = s.clip[3] + s.clip[2], s.dist[5] = s.clip[3] - s.clip[2];
+    for (int p = kFrustumPlanes; p < numPlanes; ++p) s.dist[p] = v.dist[p];
+  }
+
+  void cross(ClipVertex& dst, ClipShadow& ds, int p, const ClipVertex& o, const ClipShadow& os, const ClipVertex& i,
+             const ClipShadow& is) const {
+    const float dO = o.dist[p], dI = i.dist[p];
+    if (-dO < dI) lerp(dst, dO / (dO - dI), o, i);
+    else lerp(dst, dI / (dI - dO), i, o);
+    // The shadow, by the same rule in double. The float sides decided in/out; a double distance
+    // of the other sign (the vertex within rounding of the plane) counts as on it.
+    const double eO = std::min(os.dist[p], 0.0), eI = std::max(is.dist[p], 0.0);
+    const bool fromO = -eO < eI;
+    const ClipShadow& a = fromO ? os : is;
+    const ClipShadow& b = fromO ? is : os;
+    const double den = fromO ? eO - eI : eI - eO;
+    const double t = den != 0.0 ? (fromO ? eO : eI) / den : 0.0;
+    double dev = 0, mag = 0;
+    const float fc[4] = {dst.clip.x, dst.clip.y, dst.clip.z, dst.clip.w};
+    for (int k = 0; k < 4; ++k) {
+      ds.clip[k] = a.clip[k] + t * (b.clip[k] - a.clip[k]);
+      dev = std::max(dev, std::fabs(double(fc[k]) - ds.clip[k]));
+      mag = std::max(mag, std::fabs(ds.clip[k]));
+    }
+    ds.dist[0] = ds.clip[3] - ds.clip[0], ds.dist[1] = ds.clip[3] + ds.clip[0];
+    ds.dist[2] = ds.clip[3] - ds.clip[1], ds.dist[3] = ds.clip[3] + ds.clip[1];
+    ds.dist[4] = ds.clip[3] + ds.clip[2], ds.dist[5] = ds.clip[3] - ds.clip[2];
+    for (int q = kFrustumPlanes; q < numPlanes; ++q) ds.dist[q] = a.dist[q] + t * (b.dist[q] - a.dist[q]);
+    // Window error of a vertex inside the volume (|x|, |y|, |z| <= w = mag): up to
+    // scale·(Δx + Δw)/w <= 2·scale·dev/mag pixels.
+    const double scale = std::max({std::fabs(double(vs.vpScale[0])), std::fabs(double(vs.vpScale[1])), 1.0});
+    if (dev * 2.0 * scale <= kClipTolPx * mag) return;  // also false for NaN: replaced
+    lerp(dst, float(t), fromO ? o : i, fromO ? i : o);  // the attributes with the exact t
+    dst.clip = Vec4(float(ds.clip[0]), float(ds.clip[1]), float(ds.clip[2]), float(ds.clip[3]));
+    for (int q = 0; q < numPlanes; ++q) dst.dist[q] = float(ds.dist[q]);
+  }
+
+  // Clips the triangle in[0..2] (bufA) against `planes`; returns the vertex count and points
+  // `in` (and `fin`, Flags: the polygon-mode flag of the edge starting at each vertex) at the
+  // result. Flags: a vertex where the polygon leaves through a plane starts an edge along the
+  // plane, which is not a polygon edge (not probed; findings §7.3); one where it comes back in
+  // continues the edge it lies on.
+  template <bool Flags>
+  int clipPolygon(ClipVertex*& in, ClipVertex* out, bool*& fin, bool* fout, uint32_t planes) const {
+    ClipShadow sa[kMaxPolyVerts], sb[kMaxPolyVerts];
+    ClipShadow *sin = sa, *sout = sb;
+    for (int k = 0; k < 3; ++k) shadowOf(in[k], sin[k]);
     int n = 3;
     for (int p = 0; p < numPlanes && n >= 3; ++p) {
       if (!(planes & (1u << p))) continue;
       int m = 0;
       for (int i = 0; i < n; ++i) {  // edge prev -> cur, starting at in[0] -> in[1]
-        const ClipVertex& prev = in[i];
-        const ClipVertex& cur = in[(i + 1) % n];
-        const float dc = cur.dist[p], dp = prev.dist[p];
-        if (!(dp < 0.0f)) out[m++] = prev;
+        const int j = i + 1 == n ? 0 : i + 1;
+        const float dp = in[i].dist[p], dc = in[j].dist[p];
+        if (!(dp < 0.0f)) {
+          if constexpr (Flags) fout[m] = fin[i];
+          sout[m] = sin[i];
+          out[m++] = in[i];
+        }
         if ((dc < 0.0f) != (dp < 0.0f)) {
-          if (dc < 0.0f) lerp(out[m++], dc / (dc - dp), cur, prev);   // going out
-          else lerp(out[m++], dp / (dp - dc), prev, cur);             // coming back in
+          if constexpr (Flags) fout[m] = dc < 0.0f ? false : fin[i];
+          if (dc < 0.0f) cross(out[m], sout[m], p, in[j], sin[j], in[i], sin[i]);  // going out
+          else cross(out[m], sout[m], p, in[i], sin[i], in[j], sin[j]);            // coming back in
+          ++m;
         }
       }
       std::swap(in, out);
+      std::swap(sin, sout);
+      if constexpr (Flags) std::swap(fin, fout);
       n = m;
     }
+    return n;
+  }
+
+  // A clipped triangle (clipPolygon) drawn as a fan. flatBack: the provoking vertex's back colour when two-sided lighting is on, else null.
+  void clipAndDraw(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, uint32_t planes,
+                   const float* flat, const float* flatBack, const float* flatSpec, const float* flatBackSpec) {
+    ClipVertex bufA[kMaxPolyVerts], bufB[kMaxPolyVerts];
+    ClipVertex* in = bufA;
+    in[0] = a;
+    in[1] = b;
+    in[2] = c;
+    bool* noFlags = nullptr;
+    const int n = clipPolygon<false>(in, bufB, noFlags, nullptr, planes);
     if (n < 3) return;
     WinVertex w[kMaxPolyVerts];
     for (int i = 0; i < n; ++i) w[i] = toWindow(in[i]);
@@ -652,7 +715,12 @@ struct Assembler {
   void lerp(ClipVertex& dst, float t, const ClipVertex& out, const ClipVertex& in) const {
     dst.clip = Vec4(out.clip.x + t * (in.clip.x - out.clip.x), out.clip.y + t * (in.clip.y - out.clip.y),
                     out.clip.z + t * (in.clip.z - out.clip.z), out.clip.w + t * (in.clip.w - out.clip.w));
-    for (int p = 0; p < kMaxPlanes; ++p) dst.dist[p] = out.dist[p] + t * (in.dist[p] - out.dist[p]);
+    // The frustum distances of the new position, not lerped ones: the reference takes each
+    // plane's distance from the vertex's clip position (draw module), and a lerped distance
+    // cancels where the position does not (measured: the 10^7:1 grazing plane loses its left
+    // wedge too with lerped distances, which the reference does not).
+    frustumDistances(dst.clip, dst.dist);
+    for (int p = kFrustumPlanes; p < kMaxPlanes; ++p) dst.dist[p] = out.dist[p] + t * (in.dist[p] - out.dist[p]);
     for (int k = 0; k < 4; ++k) dst.color[k] = out.color[k] + t * (in.color[k] - out.color[k]);
     if (vs.lighting && vs.light.twoSide)
       for (int k = 0; k < 4; ++k) dst.back[k] = out.back[k] + t * (in.back[k] - out.back[k]);

@@ -49,10 +49,11 @@ TEST_P(ExtremeCoords, QuadAtTenToTheEightPixelsCoversTheViewportOnce) {
   EXPECT_EQ(stress::countNonZero(ctx->read()), kSize * kSize);
   EXPECT_TRUE(ctx->guardsIntact());
 }
-// DISABLED: fails on main in both profiles — nothing is drawn at all (0 of 4,096 pixels; at
-// 10^8 all are). The reference fails too (llvmpipe 22.3.6 draws 2,048: one of the two
-// triangles), so this is beyond the reference's bar, but the issue asks for 10^9.
-TEST_P(ExtremeCoords, DISABLED_QuadAtTenToTheNinePixelsCoversTheViewportOnce) {
+// Beyond the reference's bar: llvmpipe 22.3.6 draws 2,048 of the 4,096 pixels (one of the two
+// triangles: its float clipper cancels where both ends of an edge lie ~3·10^7 w out on either
+// side of a plane). We drew 0 before the clipper's double shadow (VertexStage.cpp clipPolygon);
+// the float path alone now gives the reference's 2,048, the shadow all 4,096 in both profiles.
+TEST_P(ExtremeCoords, QuadAtTenToTheNinePixelsCoversTheViewportOnce) {
   hugeQuad(1e9);
   EXPECT_EQ(stress::countNonZero(ctx->read()), kSize * kSize);
   EXPECT_TRUE(ctx->guardsIntact());
@@ -102,10 +103,10 @@ void hugeTriangleColour(gltest::Context& ctx, std::initializer_list<double> scal
 
 TEST_P(ExtremeCoords, ColourOfAHugeTriangleMatchesItsPlaneEquation) { hugeTriangleColour(*ctx, {1e6, 1e7, 1e8}); }
 
-// DISABLED: fails on main in both profiles: at 10^9 the triangle covers only part of the
-// viewport (pixel (0,63) drawn, (0,0), (63,0), (63,63) black; the missing ones show as
-// "colour off by 140/255"). The reference fails the same way (it draws (0,0) only).
-TEST_P(ExtremeCoords, DISABLED_ColourOfATenToTheNineTriangleMatchesItsPlaneEquation) { hugeTriangleColour(*ctx, {1e9}); }
+// Beyond the reference's bar: at 10^9 llvmpipe 22.3.6 covers only part of the viewport (it
+// draws corner (0,0) only; missing pixels show as "colour off by 140/255"). So did we (corner
+// (0,63) only) before the clipper's double shadow (VertexStage.cpp clipPolygon).
+TEST_P(ExtremeCoords, ColourOfATenToTheNineTriangleMatchesItsPlaneEquation) { hugeTriangleColour(*ctx, {1e9}); }
 
 // Random triangles in perspective (glFrustum(-1,1,-1,1,1,100)) with vertices near w = 0 (eye z
 // within 10^-7 of the eye plane), behind the eye, in front, and `far` eye units sideways, each
@@ -165,14 +166,14 @@ TEST_P(ExtremeCoords, TrianglesNearAndBehindTheEyeClipWithoutCracksOrWildPixels)
   nearEyeTriangles(*ctx, 1e3, 12);
 }
 
-// DISABLED: fails on main in both profiles; the reference (llvmpipe 22.3.6: this file built
-// against Debian's OSMesa with a stub gl_compat.h) passes it. Measured over 150 triangles each:
-// far 10^6 (seed 13): 12 missing and 20 wild pixels, e.g. eye-space vertices
-// (-796885,429729,-9.73) (2.66,2.67,+4.64 — behind the eye) (-1.05,-1.25,-5.49): wild (9,33);
-// far 10^9 (seed 11): 17,668 missing and 1,074 wild, e.g. (2.71,-1.53,-48.6)
-// (4.37e8,5.76e8,-45.6) (1.56,-0.27,-6.3e-8 — at w = 0): (63,28..30) missing, (34,32) wild.
-// With far 10^3 (the enabled test above) every pixel is right.
-TEST_P(ExtremeCoords, DISABLED_TrianglesNearTheEyeReachingTenToTheNineSidewaysClipExactly) {
+// The reference (llvmpipe 22.3.6: this file built against Debian's OSMesa with a stub
+// gl_compat.h) passes it: its clipper lerps from the end nearer the plane. Before we did so
+// (VertexStage.cpp clipPolygon), measured over 150 triangles each: far 10^6 (seed 13): 12
+// missing and 20 wild pixels, e.g. eye-space vertices (-796885,429729,-9.73) (2.66,2.67,+4.64 —
+// behind the eye) (-1.05,-1.25,-5.49): wild (9,33); far 10^9 (seed 11): 17,668 missing and
+// 1,074 wild, e.g. (2.71,-1.53,-48.6) (4.37e8,5.76e8,-45.6) (1.56,-0.27,-6.3e-8 — at w = 0):
+// (63,28..30) missing, (34,32) wild.
+TEST_P(ExtremeCoords, TrianglesNearTheEyeReachingTenToTheNineSidewaysClipExactly) {
   nearEyeTriangles(*ctx, 1e6, 13);
   nearEyeTriangles(*ctx, 1e9, 11);
 }

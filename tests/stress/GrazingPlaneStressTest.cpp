@@ -43,13 +43,15 @@ void grazing(GLCompatProfile profile, const Config& cfg);
 
 TEST_P(GrazingPlane, ColourAndTexCoordMatchTheExactProjectiveValue) { grazing(GetParam(), kConfigs[0]); }
 
-// DISABLED: fails on main in both profiles (measured): on the 10^7:1 plane, whose near corners
-// lie on the near plane at x = ±10^7 in NDC, two wedges at the ends of the near edge are not
-// drawn — 14 pixels of the bottom row on each side, shrinking to 1 by row 61: 896 missing
-// pixels per pass. The reference fails too, by half: llvmpipe 22.3.6 (this file built against
-// Debian's OSMesa) misses the right wedge only, 448 pixels. Where pixels are drawn the
-// interpolated values are right (worst 0.003/255 beyond the slack).
-TEST_P(GrazingPlane, DISABLED_TenToTheSevenDepthRangeColourAndTexCoordMatchTheExactProjectiveValue) {
+// Beyond the reference's bar: on the 10^7:1 plane, whose near corners lie on the near plane at
+// x = ±10^7 in NDC, llvmpipe 22.3.6 (this file built against Debian's OSMesa) misses the right
+// wedge at the end of the near edge, 448 pixels per pass (its float clipper cancels at the
+// near edge's crossing of x = w). We missed both wedges (896: 14 pixels of the bottom row on
+// each side, shrinking to 1 by row 61) until the clipper lerped from the nearer end with
+// distances from the position (the float path alone now misses the reference's right wedge)
+// and gained its double shadow (VertexStage.cpp clipPolygon): none missing. Drawn pixels were
+// right throughout (worst 0.003/255 beyond the slack).
+TEST_P(GrazingPlane, TenToTheSevenDepthRangeColourAndTexCoordMatchTheExactProjectiveValue) {
   grazing(GetParam(), kConfigs[1]);
 }
 
