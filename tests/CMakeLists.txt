@@ -6,6 +6,9 @@ if(GL_COMPAT_UNIT_TESTS)
   target_link_libraries(gl_compat_tests PRIVATE gl_compat_static GTest::gtest_main Threads::Threads)
   target_include_directories(gl_compat_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(gl_compat_tests PRIVATE ${GL_COMPAT_WARNINGS})
+  # ExtensionsTest reads the public headers' extension blocks.
+  target_compile_definitions(gl_compat_tests PRIVATE
+    GL_COMPAT_HEADER_DIR="${PROJECT_SOURCE_DIR}/include/gl_compat")
   # LanesTest checks the library's SIMD helpers as the library builds them (src/CMakeLists.txt).
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/unit/LanesTest.cpp PROPERTIES

@@ -30,7 +30,7 @@ GLEXT_EXTENSIONS = [
     "GL_ARB_texture_mirrored_repeat", "GL_ARB_texture_non_power_of_two",
     "GL_ARB_texture_compression", "GL_ARB_depth_texture", "GL_ARB_shadow",
     "GL_ARB_point_parameters", "GL_ARB_window_pos", "GL_ARB_vertex_buffer_object",
-    "GL_ARB_imaging", "GL_ARB_point_sprite",
+    "GL_ARB_imaging", "GL_ARB_point_sprite", "GL_ARB_occlusion_query",
     "GL_EXT_abgr", "GL_EXT_bgra", "GL_EXT_blend_color", "GL_EXT_blend_minmax",
     "GL_EXT_blend_subtract", "GL_EXT_blend_func_separate", "GL_EXT_compiled_vertex_array",
     "GL_EXT_copy_texture", "GL_EXT_draw_range_elements", "GL_EXT_fog_coord",

@@ -466,6 +466,16 @@ inline unsigned stencilDepthStage(const K& key, const Setup& s, Framebuffer& fb,
   return live;
 }
 
+// Polygon stipple (§3.5.2): the lanes whose window pixel has its pattern bit set. qy is the
+// framebuffer row, which counts from the bottom in both profiles, as the pattern's rows do
+// (the reference flips its pattern for its y-down rows, so the bits land on the same pixels).
+inline unsigned stippleLanes(const FragmentUniforms& u, int qx, int qy) {
+  const uint32_t r0 = u.stipple[unsigned(qy) & 31u], r1 = u.stipple[unsigned(qy + 1) & 31u];
+  const unsigned c0 = unsigned(qx) & 31u, c1 = unsigned(qx + 1) & 31u;
+  return ((r0 >> (31 - c0)) & 1u) | ((r0 >> (31 - c1)) & 1u) << 1 | ((r1 >> (31 - c0)) & 1u) << 2 |
+         ((r1 >> (31 - c1)) & 1u) << 3;
+}
+
 // One 2x2 quad: lanes 0..3 are (x,y), (x+1,y), (x,y+1), (x+1,y+1) (raster/Lanes.h). The
 // stages run in the order of GL 1.5 chapters 3.8–4.1; a stage the key turns off compiles
 // away. Each stage computes all four lanes and masks the result with `live`. The depth (and
@@ -477,6 +487,11 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
   namespace hn = lanes::hn;
   using lanes::F4;
   using lanes::U4;
+  // Stipple is part of polygon rasterization: a fragment it removes never reaches a test.
+  if (key.fragOps() & FragOp::kStipple) {
+    live &= stippleLanes(*s.fragU, qx, qy);
+    if (!live) return;
+  }
   ++st.quads;
   st.fragments += kLaneCount[live];
   const size_t W = size_t(fb.width);

@@ -37,6 +37,10 @@ inline constexpr uint8_t kAlphaTest = 4;  // alpha test (§4.1.4): depth then ru
 inline constexpr uint8_t kStencil = 8;    // stencil test and ops (§4.1.5), a stencil buffer exists
 inline constexpr uint8_t kBlend = 16;     // blending (§4.1.8), not with kLogicOp
 inline constexpr uint8_t kLogicOp = 32;   // colour logic op (§4.1.10), replaces blending
+// Polygon stipple (§3.5.2): a filled polygon's fragment at window (x, y) is kept only where bit
+// (x mod 32, y mod 32) of the pattern is set. Added per triangle by rasterTriangle, never by
+// lines, points, bitmaps or pixel rectangles, which the stipple does not apply to.
+inline constexpr uint8_t kStipple = 64;
 }  // namespace FragOp
 
 }  // namespace gl_compat

@@ -47,6 +47,9 @@ struct RasterState {
   // moves by factor·max(|dz/dx|, |dz/dy|) + units·2/(2^24 − 1) (probed on the reference: two
   // steps of z24 per unit), clamped per fragment. Lines and points are not offset by it.
   bool fillOffset = false;
+  // GL_POLYGON_STIPPLE (§3.5.2) for the filled triangles of a draw, the pattern in
+  // frag.stipple: rasterTriangle adds FragOp::kStipple to their key.
+  bool polygonStipple = false;
   float offsetFactor = 0.0f, offsetUnits = 0.0f;
   GLCompatTriangleHook hook = nullptr;
   void* hookUser = nullptr;

@@ -381,6 +381,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
 
   // Attribute planes from the unsnapped float positions (SPEC_NOTES 5.2).
   RasterKey key = rs.key;
+  if (rs.polygonStipple) key.fragOps |= FragOp::kStipple;  // filled polygons only (§3.5.2)
   const bool colorSum = (key.fragOps & FragOp::kColorSum) != 0, fog = (key.fragOps & FragOp::kFog) != 0;
   // Interpolated attributes other than z: then the 1/w divide is needed unless every w is equal.
   const bool interpolates = key.smooth || key.texUnits || fog;

@@ -46,6 +46,9 @@ struct FragmentUniforms {
   uint8_t blendColor8[4] = {0, 0, 0, 0};
   // Logic op (§4.1.10) as its GLenum.
   uint32_t logicOp = 0;
+  // Polygon stipple (§3.5.2, FragOp::kStipple): row r of window rows y ≡ r (mod 32), counted
+  // from the bottom as glPolygonStipple gives them; bit 31 − c is column x ≡ c (mod 32).
+  uint32_t stipple[32] = {};
 };
 
 struct Setup {

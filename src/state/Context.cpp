@@ -296,7 +296,9 @@ void Context::draw(const VertexBatch& b) {
   vertexState.secondary = st.current.secondaryColor;
   vertexState.fogCoord = st.current.fogCoord;
   currentTriangleHook(&rasterState.hook, &rasterState.hookUser);
-  if (rasterRunsGeneric(rasterState.key, rasterState.forceGeneric)) ++stats.genericPathDraws;
+  // A polygon-stippled draw's filled triangles take the generic core (FragOp::kStipple).
+  if (rasterRunsGeneric(rasterState.key, rasterState.forceGeneric) || rasterState.polygonStipple)
+    ++stats.genericPathDraws;
   if (rasterState.key.llvmpipeNumerics) ++stats.llvmpipeDraws;
   if (vertexState.lighting && !b.materials.empty()) {
     // glMaterial between glBegin and glEnd: one lighting setup per material snapshot.

@@ -42,8 +42,11 @@ void drawBitmap(Context& c, int width, int height, float xorig, float yorig, con
   RasterState& rs = c.rasterState;
   currentTriangleHook(&rs.hook, &rs.hookUser);
   const bool cullFront = rs.cullFront, cullBack = rs.cullBack, fillOffset = rs.fillOffset;
-  rs.cullFront = rs.cullBack = false;  // a bitmap is not a polygon: never culled, never offset
+  const bool polygonStipple = rs.polygonStipple;
+  // A bitmap is not a polygon: never culled, offset or polygon-stippled (§3.5, §3.7).
+  rs.cullFront = rs.cullBack = false;
   rs.fillOffset = false;
+  rs.polygonStipple = false;
   WinVertex v{};
   v.z = ((r.position[2] * 2.0f - 1.0f) * 0.5f + 0.5f);
   v.oow = 1.0f;
@@ -83,6 +86,7 @@ void drawBitmap(Context& c, int width, int height, float xorig, float yorig, con
   rs.cullFront = cullFront;
   rs.cullBack = cullBack;
   rs.fillOffset = fillOffset;
+  rs.polygonStipple = polygonStipple;
   ++c.stats.draws;
 }
 

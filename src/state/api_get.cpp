@@ -304,6 +304,29 @@ bool fetch(GLenum pname, GetValue& v) {
   return true;
 }
 
+// The extensions that work, each declared in GL/glext.h or gl.h (tools/glspec.py), every entry
+// point resolvable (ExtensionsTest checks both). Left out: ARB_imaging (colour tables,
+// convolution, histogram missing), ARB_multisample (no multisample buffers), EXT_abgr,
+// EXT_texture_filter_anisotropic, and EXT_polygon_offset, EXT_texture_object and
+// EXT_vertex_array, whose EXT entry points have their own semantics and are missing.
+constexpr char kExtensions[] =
+    "GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters "
+    "GL_ARB_point_sprite GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_compression "
+    "GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine "
+    "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat "
+    "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object "
+    "GL_ARB_window_pos "
+    "GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax "
+    "GL_EXT_blend_subtract GL_EXT_compiled_vertex_array GL_EXT_copy_texture "
+    "GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_packed_pixels "
+    "GL_EXT_point_parameters GL_EXT_rescale_normal GL_EXT_secondary_color "
+    "GL_EXT_separate_specular_color GL_EXT_shadow_funcs GL_EXT_stencil_wrap GL_EXT_subtexture "
+    "GL_EXT_texture GL_EXT_texture3D GL_EXT_texture_cube_map GL_EXT_texture_edge_clamp "
+    "GL_EXT_texture_env_add GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 "
+    "GL_EXT_texture_lod_bias "
+    "GL_IBM_texture_mirrored_repeat GL_NV_blend_square GL_NV_texgen_reflection "
+    "GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod";
+
 }  // namespace
 
 extern "C" {
@@ -332,8 +355,8 @@ GLAPI const GLubyte* GLAPIENTRY glGetString(GLenum name) {
       return reinterpret_cast<const GLubyte*>(ctx->profile == GL_COMPAT_PROFILE_LLVMPIPE
                                                   ? "gl_compat software rasterizer (llvmpipe profile)"
                                                   : "gl_compat software rasterizer (exact profile)");
-    case GL_VERSION: return reinterpret_cast<const GLubyte*>("1.0 gl_compat 0.1.0");
-    case GL_EXTENSIONS: return reinterpret_cast<const GLubyte*>("GL_ARB_transpose_matrix");
+    case GL_VERSION: return reinterpret_cast<const GLubyte*>("1.5 gl_compat 0.1.0");
+    case GL_EXTENSIONS: return reinterpret_cast<const GLubyte*>(kExtensions);
     default: ctx->recordError(GL_INVALID_ENUM); return nullptr;
   }
 }

@@ -6,6 +6,7 @@
 // [1, 256]), their glGet values and enables. glPolygonMode lives in api_state.cpp.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "raster/LineSetup.h"
 #include "raster/PointSetup.h"
@@ -100,6 +101,8 @@ void buildLinePointParams(GLState& st, VertexState& vs, RasterState& rs) {
   rs.fillOffset = s.offsetFill != GL_FALSE;
   rs.offsetFactor = s.offsetFactor;
   rs.offsetUnits = s.offsetUnits;
+  rs.polygonStipple = s.polygonStipple != GL_FALSE;
+  if (rs.polygonStipple) std::memcpy(rs.frag.stipple, s.stipple, sizeof s.stipple);
 }
 
 }  // namespace gl_compat

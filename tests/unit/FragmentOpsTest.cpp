@@ -453,3 +453,42 @@ TEST_F(FragmentOps, AttribGroupsRestoreTheNewState) {
 }
 
 }  // namespace
+
+// --- polygon stipple (§3.5.2) ---
+
+// One set bit per 32x32 tile at column 3, row 5 (bottom first): a filled quad over a 8x8 window
+// keeps only window pixel (3, 5); fragments it removes are never counted or depth-tested; a
+// line over the same pixels is not stippled; with the stipple off the key has no bit.
+void stippleOnePixel(const Context& c) {
+  GLubyte pat[128] = {};
+  pat[5 * 4] = 0x10;  // row 5, byte 0, bit 0x10 = column 3 (MSB first)
+  glPolygonStipple(pat);
+  glEnable(GL_POLYGON_STIPPLE);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glColor3f(1, 1, 1);
+  gl_compatResetStats();
+  fullQuad();
+  glFinish();
+  const std::vector<uint32_t> px = c.read();
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      EXPECT_EQ(px[size_t(y) * W + x], x == 3 && y == 5 ? rgba(255, 255, 255) : 0u) << x << "," << y;
+  EXPECT_EQ(totals().fragments, 1u);
+  EXPECT_EQ(gltest::stats().genericPathDraws, 1u);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBegin(GL_LINES);  // not a polygon: drawn whole
+  glVertex2f(0, 2.5f);
+  glVertex2f(float(W), 2.5f);
+  glEnd();
+  glFinish();
+  int lit = 0;
+  for (uint32_t p : c.read()) lit += p != 0;
+  EXPECT_EQ(lit, W);
+  glDisable(GL_POLYGON_STIPPLE);
+  fullQuad();
+  glFinish();
+  EXPECT_FALSE(gl_compat::Context::current()->rasterState.polygonStipple);
+}
+TEST_F(FragmentOps, PolygonStippleKeepsOnlySetBitsOfFilledPolygons) { stippleOnePixel(ctx); }
+TEST_F(FragmentOpsLlvmpipe, PolygonStippleKeepsOnlySetBitsOfFilledPolygons) { stippleOnePixel(lp); }

@@ -287,6 +287,33 @@ GLAPI void GLAPIENTRY glSampleCoverageARB (GLfloat value, GLboolean invert); /* 
 #endif
 #endif /* GL_ARB_multisample */
 
+#ifndef GL_ARB_occlusion_query
+#define GL_ARB_occlusion_query 1
+#define GL_QUERY_COUNTER_BITS_ARB                0x8864
+#define GL_CURRENT_QUERY_ARB                     0x8865
+#define GL_QUERY_RESULT_ARB                      0x8866
+#define GL_QUERY_RESULT_AVAILABLE_ARB            0x8867
+#define GL_SAMPLES_PASSED_ARB                    0x8914
+typedef void (APIENTRYP PFNGLGENQUERIESARBPROC) (GLsizei n, GLuint *ids);
+typedef void (APIENTRYP PFNGLDELETEQUERIESARBPROC) (GLsizei n, const GLuint *ids);
+typedef GLboolean (APIENTRYP PFNGLISQUERYARBPROC) (GLuint id);
+typedef void (APIENTRYP PFNGLBEGINQUERYARBPROC) (GLenum target, GLuint id);
+typedef void (APIENTRYP PFNGLENDQUERYARBPROC) (GLenum target);
+typedef void (APIENTRYP PFNGLGETQUERYIVARBPROC) (GLenum target, GLenum pname, GLint *params);
+typedef void (APIENTRYP PFNGLGETQUERYOBJECTIVARBPROC) (GLuint id, GLenum pname, GLint *params);
+typedef void (APIENTRYP PFNGLGETQUERYOBJECTUIVARBPROC) (GLuint id, GLenum pname, GLuint *params);
+#if defined(GL_GLEXT_PROTOTYPES) || defined(GL_COMPAT_BUILDING)
+GLAPI void GLAPIENTRY glGenQueriesARB (GLsizei n, GLuint *ids); /* alias of glGenQueries */
+GLAPI void GLAPIENTRY glDeleteQueriesARB (GLsizei n, const GLuint *ids); /* alias of glDeleteQueries */
+GLAPI GLboolean GLAPIENTRY glIsQueryARB (GLuint id); /* alias of glIsQuery */
+GLAPI void GLAPIENTRY glBeginQueryARB (GLenum target, GLuint id); /* alias of glBeginQuery */
+GLAPI void GLAPIENTRY glEndQueryARB (GLenum target); /* alias of glEndQuery */
+GLAPI void GLAPIENTRY glGetQueryivARB (GLenum target, GLenum pname, GLint *params); /* alias of glGetQueryiv */
+GLAPI void GLAPIENTRY glGetQueryObjectivARB (GLuint id, GLenum pname, GLint *params); /* alias of glGetQueryObjectiv */
+GLAPI void GLAPIENTRY glGetQueryObjectuivARB (GLuint id, GLenum pname, GLuint *params); /* alias of glGetQueryObjectuiv */
+#endif
+#endif /* GL_ARB_occlusion_query */
+
 #ifndef GL_ARB_point_parameters
 #define GL_ARB_point_parameters 1
 #define GL_POINT_SIZE_MIN_ARB                    0x8126
