@@ -2,11 +2,12 @@
 // unit, a REPEAT / CLAMP_TO_EDGE bilinear or trilinear sampler, a REPLACE/MODULATE-like
 // environment, all colour bits, 24-bit depth off/LESS/LEQUAL) two horizontally adjacent quads
 // are shaded at once as one 4x2 block on eight AVX2 lanes (raster/Lanes8.h), with the sampler
-// inlined (raster/FusedSample.h): no coordinate store, no function pointer, and for 8-bit
-// texels whose environment result is the texel's bytes no float round trip. Every stage is the
-// 4-lane pipeline's (raster/FragmentPipeline.h shadeQuad / textureStage) lane by lane, in the
-// same order, so the pixels, depths and counters are the same; a block that is not two covered
-// quads wholly inside the buffer's width goes through shadeQuad itself. Instantiated by
+// inlined (raster/FusedSample.h): no coordinate store, no function pointer, and where the
+// environment result is the texel's bytes no float round trip (AoS) or no divide by 255
+// (exact). Every stage is the 4-lane pipeline's (raster/FragmentPipeline.h shadeQuad /
+// textureStage) lane by lane, in the same order, so the pixels, depths and counters are the
+// same; a block that is not two covered quads wholly inside the buffer's width goes through
+// shadeQuad itself. Instantiated by
 // FusedCores*.cpp, selected at validation (Rasterizer.cpp shadeOrKeep).
 #pragma once
 #include <algorithm>
@@ -29,10 +30,11 @@ GL_COMPAT_AVX2_INLINE F8 evalPlane(const Plane& p, F8 x, F8 y) {
   else return add(add(splat(p.c), mul(splat(p.dx), x)), mul(splat(p.dy), y));
 }
 
-// What the environment makes of the texel when its result is exactly the texel's bytes (AoS):
-// a channel whose term is the texture, or the texture times a primary colour of exactly 1, keeps
-// the texel byte (FusedPathTest: pack(unorm8(b)·1) = b for every byte b); a channel whose term is
-// a previous colour of exactly 1 is 255. `on` false: the float environment runs.
+// What the environment makes of the texel when its result is exactly the texel's bytes: a
+// channel whose term is the texture, or the texture times a primary colour of exactly 1, keeps
+// the texel byte (FusedPathTest: AoS, pack(unorm8(b)·1) = b for every byte b; exact, pack(x/255·1)
+// = x rounded for every float x in [0, 255]); a channel whose term is a previous colour of
+// exactly 1 is 255. `on` false: the float environment runs.
 struct ByteEnv {
   bool on = false;
   uint32_t keep = 0, set = 0;
@@ -54,7 +56,8 @@ inline ByteEnv byteEnv(const EnvFastPath& f, bool white) {
 
 template <class K, class Samp>
 GL_COMPAT_AVX2_INLINE void shadeBlock(const K& key, const Setup& s, Framebuffer& fb, int qx, int qy, unsigned mA,
-                                      unsigned mB, const ByteEnv& be, LodCache& lod, LocalStats& st) {
+                                      unsigned mB, const ByteEnv& be, const ByteEnv& beOow, LodCache& lod,
+                                      LocalStats& st) {
   using fragment::kLaneCount;
   constexpr bool kLlvm = K::llvmpipe();
   st.quads += 2;
@@ -134,6 +137,10 @@ GL_COMPAT_AVX2_INLINE void shadeBlock(const K& key, const Setup& s, Framebuffer&
     const I8 texel = Samp::sample(view, sc, tc, lA != 0, lB != 0, counters, lod);
     if (be.on) {
       px = bor(band(texel, isplat(int(be.keep))), isplat(int(be.set)));
+    } else if (K::perspective() && K::smooth() && beOow.on && allNearOne(mul(oow, w))) {
+      // A perspective colour whose planes are the 1/w plane is oow·(1/oow) per lane: 1 or a few
+      // ulps from it (Lanes8.h allNearOne), which keeps every texel byte as white does.
+      px = bor(band(texel, isplat(int(beOow.keep))), isplat(int(beOow.set)));
     } else {
       // SampleSimd8.h unpackToFloat: byte / 255 by two products and a sum.
       auto unorm = [](F8 f) GL_COMPAT_AVX2_LAMBDA {
@@ -144,9 +151,16 @@ GL_COMPAT_AVX2_INLINE void shadeBlock(const K& key, const Setup& s, Framebuffer&
       px = env(tex);
     }
   } else {
-    F8 tex[4];
-    Samp::sample(view, sc, tc, lA != 0, lB != 0, counters, lod, tex);
-    px = env(tex);
+    F8 acc[4];
+    Samp::sample(view, sc, tc, lA != 0, lB != 0, counters, lod, acc);
+    if (be.on) {
+      // The environment's bytes are the texel's: packUnorm8(div255(x)) is x rounded half to even
+      // for every float x in [+0, 255] (FusedPathTest checks them all), so no divide, no scale.
+      px = bor(band(packRounded(acc[0], acc[1], acc[2], acc[3]), isplat(int(be.keep))), isplat(int(be.set)));
+    } else {
+      const F8 tex[4] = {div255(acc[0]), div255(acc[1]), div255(acc[2]), div255(acc[3])};
+      px = env(tex);
+    }
   }
   st.lodQuads += counters.lodQuads;
   st.mipQuads += counters.mipQuads;
@@ -160,8 +174,15 @@ GL_COMPAT_AVX2_INLINE void shadeBlock(const K& key, const Setup& s, Framebuffer&
 template <class K, class Samp>
 GL_COMPAT_AVX2_INLINE void fusedRasterCore(const K& key, const Setup& s, Framebuffer& fb, LocalStats& st) {
   constexpr int kBlock = 8;
-  const ByteEnv be = Samp::kArith == Arith::LlvmAos ? byteEnv(s.texU->env[0].fast, s.white) : ByteEnv{};
+  const ByteEnv be = byteEnv(s.texU->env[0].fast, s.white);
+  // The AoS shortcut under a near-one perspective colour (Lanes8.h allNearOne), block by block.
+  const ByteEnv beOow = Samp::kArith == Arith::LlvmAos && K::perspective() && K::smooth() && s.colourIsOow && !s.white
+                            ? byteEnv(s.texU->env[0].fast, true)
+                            : ByteEnv{};
   LodCache lod;
+  // λ ≤ 0 for every ρ² ≤ 1 when the view's bias and clamps keep λ = 0 from minifying
+  // (FusedSample.h blockLambdaBase).
+  if (const float l0 = sample::lambdaFinal(s.texU->view[0], 0.0f); l0 <= 0.0f) lod.lambdaUpTo1 = l0;
   const int qx0 = s.x0 & ~1, qy0 = s.y0 & ~1;
   for (int by = s.y0 & ~(kBlock - 1); by < s.y1; by += kBlock) {
     for (int bx = s.x0 & ~(kBlock - 1); bx < s.x1; bx += kBlock) {
@@ -196,7 +217,7 @@ GL_COMPAT_AVX2_INLINE void fusedRasterCore(const K& key, const Setup& s, Framebu
           const unsigned mA = quadMask(qx);
           const unsigned mB = qx + 2 < xEnd ? quadMask(qx + 2) : 0u;
           if (mA && mB && qx + 3 < fb.width) {
-            shadeBlock<K, Samp>(key, s, fb, qx, qy, mA, mB, be, lod, st);
+            shadeBlock<K, Samp>(key, s, fb, qx, qy, mA, mB, be, beOow, lod, st);
           } else {
             if (mA) fragment::shadeQuad(key, s, fb, qx, qy, mA, st);
             if (mB) fragment::shadeQuad(key, s, fb, qx + 2, qy, mB, st);

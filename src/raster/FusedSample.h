@@ -197,46 +197,147 @@ GL_COMPAT_AVX2_INLINE void levelFloat(const LevelView& L, F8 s, F8 t, F8 (&o)[4]
     levelFloatImpl<WC, false>(L, s, t, o);
 }
 
-// The two quads' plans (SampleQuad.h planQuad, on each quad's lanes in its lane order 0..3); a
-// quad with no live lane counts into a scratch counter, as the 4-lane pipeline never samples it.
-// The last λ computed in a core call and the coordinate differences it came from (see planBlock).
+// The last λ pair computed in a core call and the coordinate differences it came from (see
+// planBlock).
 struct LodCache {
-  float d[4] = {0, 0, 0, 0};
-  float lambda = 0;
+  alignas(32) float d[8] = {};  // blockDifferences' layout
+  float lambda[2] = {0, 0};
   bool valid = false;
+  // λ of a quad whose ρ² ≤ 1 when that λ is sure to magnify (see blockLambdaBase): the view's
+  // lambdaFinal(0) if it is ≤ 0, else NaN (the shortcut is off). Set by the core (FusedBlock.h).
+  float lambdaUpTo1 = __builtin_nanf("");
 };
 
+// Both quads' coordinate differences at once, as SampleLod.h quadDerivatives takes them (before
+// the size): with yDown the quad's origin row is the block's second row. Lanes: [dsxA, dsxB,
+// dsyA, dsyB | dtxA, dtxB, dtyA, dtyB], dx = c[ox] − c[o], dy = c[oy] − c[o] (quad A = block
+// lanes 0, 1, 4, 5, quad B = 2, 3, 6, 7; o, ox, oy = 0, 1, 2, or 2, 3, 0 with yDown).
+GL_COMPAT_AVX2_INLINE __m256 blockDifferences(bool yDown, F8 s, F8 t) {
+  // R: the origin row of s and of t, Q: the other row (one 128-bit half each).
+  const __m256 r = yDown ? _mm256_permute2f128_ps(s.v, t.v, 0x31) : _mm256_permute2f128_ps(s.v, t.v, 0x20);
+  const __m256 q = yDown ? _mm256_permute2f128_ps(s.v, t.v, 0x20) : _mm256_permute2f128_ps(s.v, t.v, 0x31);
+  const __m256 hi = _mm256_shuffle_ps(r, q, _MM_SHUFFLE(2, 0, 3, 1));  // R1 R3 Q0 Q2
+  const __m256 lo = _mm256_shuffle_ps(r, r, _MM_SHUFFLE(2, 0, 2, 0));  // R0 R2 R0 R2
+  return _mm256_sub_ps(hi, lo);
+}
+
+// SampleLod.h halfLog2ToFloat on two doubles: the same operations lane by lane (the bucket
+// table, the series, the midpoint test); a lane whose m is not a positive normal number, whose
+// |½·L| < 2^−8 or whose result lies near a rounding boundary takes the scalar function, which
+// then asks libm — so each lane is halfLog2ToFloat's float.
+GL_COMPAT_AVX2_INLINE void halfLog2ToFloat2(__m128d m, float (&out)[2]) {
+  const __m128i b = _mm_castpd_si128(m);
+  const __m128i biased = _mm_srli_epi64(b, 52);  // sign bit included, as the scalar code
+  const __m128i rangeOk = _mm_and_si128(_mm_cmpgt_epi64(biased, _mm_setzero_si128()),
+                                        _mm_cmpgt_epi64(_mm_set1_epi64x(2047), biased));
+  const __m128i idx = _mm_and_si128(_mm_srli_epi64(b, 44), _mm_set1_epi64x(0xFF));
+  const __m128d invC = _mm_i64gather_pd(sample::kHalfLog2Table.invC, idx, 8);
+  const __m128d log2C = _mm_i64gather_pd(sample::kHalfLog2Table.log2C, idx, 8);
+  // e = biased − 1023 as a double (the low 32 bits of each 64-bit lane, exact in int32).
+  const __m128d e = _mm_cvtepi32_pd(_mm_sub_epi32(_mm_shuffle_epi32(biased, _MM_SHUFFLE(3, 1, 2, 0)),
+                                                  _mm_set1_epi32(1023)));
+  const __m128d x = _mm_castsi128_pd(_mm_or_si128(_mm_and_si128(b, _mm_set1_epi64x(0x000FFFFFFFFFFFFFll)),
+                                                  _mm_set1_epi64x(0x3FF0000000000000ll)));
+  const __m128d r = _mm_sub_pd(_mm_mul_pd(x, invC), _mm_set1_pd(1.0));
+  const __m128d r2 = _mm_mul_pd(r, r);
+  const __m128d ln1p = _mm_add_pd(_mm_add_pd(r, _mm_mul_pd(r2, _mm_set1_pd(-0.5))),
+                                  _mm_mul_pd(_mm_mul_pd(r2, r), _mm_set1_pd(1.0 / 3.0)));
+  const __m128d L = _mm_add_pd(e, _mm_add_pd(log2C, _mm_mul_pd(ln1p, _mm_set1_pd(1.4426950408889634))));
+  const __m128d y = _mm_mul_pd(_mm_set1_pd(0.5), L);
+  const __m128 f = _mm_cvtpd_ps(y);  // lanes 0, 1
+  const __m128d absMask = _mm_castsi128_pd(_mm_set1_epi64x(0x7FFFFFFFFFFFFFFFll));
+  const __m128d ay = _mm_and_pd(y, absMask);
+  const __m128d eps = _mm_add_pd(_mm_set1_pd(1e-11), _mm_mul_pd(ay, _mm_set1_pd(1e-14)));
+  const __m128i fb = _mm_castps_si128(f);
+  const __m128d fd0 = _mm_cvtps_pd(f);
+  const __m128d fu = _mm_cvtps_pd(_mm_castsi128_ps(_mm_add_epi32(fb, _mm_set1_epi32(1))));
+  const __m128d fdn = _mm_cvtps_pd(_mm_castsi128_ps(_mm_sub_epi32(fb, _mm_set1_epi32(1))));
+  const __m128d m1 = _mm_mul_pd(_mm_add_pd(fd0, fu), _mm_set1_pd(0.5));
+  const __m128d m2 = _mm_mul_pd(_mm_add_pd(fd0, fdn), _mm_set1_pd(0.5));
+  // |y − m| is the scalar code's (y > m ? y − m : m − y): m − y is −(y − m) exactly.
+  const __m128d d1 = _mm_and_pd(_mm_sub_pd(y, m1), absMask), d2 = _mm_and_pd(_mm_sub_pd(y, m2), absMask);
+  const __m128d slow = _mm_or_pd(_mm_or_pd(_mm_cmp_pd(ay, _mm_set1_pd(0x1p-8), _CMP_LT_OQ),
+                                           _mm_cmp_pd(d1, eps, _CMP_LE_OQ)),
+                                 _mm_or_pd(_mm_cmp_pd(d2, eps, _CMP_LE_OQ),
+                                           _mm_castsi128_pd(_mm_xor_si128(rangeOk, _mm_set1_epi64x(-1)))));
+  const int slowBits = _mm_movemask_pd(slow);
+  _mm_storel_pi(reinterpret_cast<__m64*>(out), f);
+  if (slowBits) {
+    alignas(16) double mv[2];
+    _mm_store_pd(mv, m);
+    if (slowBits & 1) out[0] = sample::halfLog2ToFloat(mv[0]);
+    if (slowBits & 2) out[1] = sample::halfLog2ToFloat(mv[1]);
+  }
+}
+
+// λ before bias and clamps of both quads (SampleLod.h lambdaBaseExact / lambdaBaseLlvmpipe) from
+// blockDifferences' d, in one pass: the differences times the base level's size, then ρ² in
+// double (exact: dx·dx + dy·dy of the float products, the larger of the two axes) or in float
+// (llvmpipe: u² + v², then ½·fast_log2). Every lane runs the scalar code's operations in its
+// order (additions of two terms commute exactly; MAXPD/MAXPS(sx, sy) is sx > sy ? sx : sy,
+// NaN included), so each λ is the scalar function's bits.
+// Returns false, computing nothing more, when both quads' ρ² ≤ 1 and `upTo1` is set: then both
+// base λ are ≤ 0 — exact: halfLog2ToFloat is libm's float(½·log2 ρ²) (or that very float), ≤ 0
+// for ρ² in [0, 1]; llvmpipe: fast_log2(x) = (e − 1) + mantissa < 0 for x < 1 (e ≤ −1, mantissa
+// < 2) and 0 at 1 — and lambdaFinal, non-decreasing, takes them to at most lambdaFinal(0) ≤ 0:
+// the quads magnify (planForLambda's λ ≤ 0 branch) whatever their exact λ.
+template <bool Llvm>
+GL_COMPAT_AVX2_INLINE bool blockLambdaBase(const SamplerView& v, __m256 d, bool upTo1, float (&out)[2]) {
+  const LevelView& b = v.level[v.baseLevel];
+  const __m256 size = _mm256_setr_m128(_mm_set1_ps(float(b.w)), _mm_set1_ps(float(b.h)));
+  const __m256 ds = _mm256_mul_ps(d, size);  // [uxA uxB uyA uyB | vxA vxB vyA vyB]
+  if constexpr (Llvm) {
+    const __m256 sq = _mm256_mul_ps(ds, ds);
+    const __m128 sum = _mm_add_ps(_mm256_castps256_ps128(sq), _mm256_extractf128_ps(sq, 1));  // sxA sxB syA syB
+    const __m128 m = _mm_max_ps(sum, _mm_movehl_ps(sum, sum));                                // lanes 0, 1
+    if (upTo1 && (_mm_movemask_ps(_mm_cmp_ps(m, _mm_set1_ps(1.0f), _CMP_LE_OQ)) & 3) == 3) return false;
+    // SampleLod.h fastLog2: (exponent − 1) + mantissa in [1, 2), then · ½.
+    const __m128i mb = _mm_castps_si128(m);
+    const __m128i e = _mm_sub_epi32(_mm_and_si128(_mm_srli_epi32(mb, 23), _mm_set1_epi32(0xFF)), _mm_set1_epi32(128));
+    const __m128 mant = _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(mb, _mm_set1_epi32(0x7FFFFF)),
+                                                      _mm_set1_epi32(0x3F800000)));
+    const __m128 l = _mm_mul_ps(_mm_add_ps(_mm_cvtepi32_ps(e), mant), _mm_set1_ps(0.5f));
+    _mm_storel_pi(reinterpret_cast<__m64*>(out), l);
+  } else {
+    const __m256d us = _mm256_cvtps_pd(_mm256_castps256_ps128(ds)), vs = _mm256_cvtps_pd(_mm256_extractf128_ps(ds, 1));
+    const __m256d sum = _mm256_add_pd(_mm256_mul_pd(us, us), _mm256_mul_pd(vs, vs));  // sxA sxB syA syB
+    const __m128d m = _mm_max_pd(_mm256_castpd256_pd128(sum), _mm256_extractf128_pd(sum, 1));
+    if (upTo1 && _mm_movemask_pd(_mm_cmp_pd(m, _mm_set1_pd(1.0), _CMP_LE_OQ)) == 3) return false;
+    halfLog2ToFloat2(m, out);
+  }
+  return true;
+}
+
+// The two quads' plans (SampleQuad.h planQuad, on each quad's lanes in its lane order 0..3); a
+// quad with no live lane counts into a scratch counter, as the 4-lane pipeline never samples it.
 template <Filter MinF, Arith A>
 GL_COMPAT_AVX2_INLINE void planBlock(const SamplerView& v, F8 s, F8 t, bool liveA, bool liveB, SampleCounters& k,
                                      LodCache& cache, sample::QuadPlan& pA, sample::QuadPlan& pB) {
-  alignas(32) float sv[8], tv[8];
-  _mm256_store_ps(sv, s.v);
-  _mm256_store_ps(tv, t.v);
-  const float cA[3][4] = {{sv[0], sv[1], sv[4], sv[5]}, {tv[0], tv[1], tv[4], tv[5]}, {0, 0, 0, 0}};
-  const float cB[3][4] = {{sv[2], sv[3], sv[6], sv[7]}, {tv[2], tv[3], tv[6], tv[7]}, {0, 0, 0, 0}};
   static_assert(sample::isMipmap(MinF), "a λ per quad (SampleQuad.h planQuad's mipmapped branch)");
   constexpr bool kLlvm = A != Arith::Exact;
   SampleCounters scratch;
   SampleCounters& kA = liveA ? k : scratch;
   SampleCounters& kB = liveB ? k : scratch;
   // λ depends on the quad's coordinate differences alone (SampleLod.h quadDerivatives: (c[ox] −
-  // c[o])·size, squared, so ±0 alike): a quad whose differences equal those of the last λ
-  // computed — everywhere in an affine mapping, nearly everywhere along a perspective row — has
-  // that λ, without another log2.
-  const int o = v.yDown ? 2 : 0, ox = v.yDown ? 3 : 1, oy = v.yDown ? 0 : 2;
-  auto lambdaOf = [&](const float (&c)[3][4]) GL_COMPAT_AVX2_LAMBDA {
-    const float d[4] = {c[0][ox] - c[0][o], c[0][oy] - c[0][o], c[1][ox] - c[1][o], c[1][oy] - c[1][o]};
-    if (cache.valid && d[0] == cache.d[0] && d[1] == cache.d[1] && d[2] == cache.d[2] && d[3] == cache.d[3])
-      return cache.lambda;
-    cache.lambda = sample::quadLambda<2, kLlvm>(v, c);
-    for (int i = 0; i < 4; ++i) cache.d[i] = d[i];
+  // c[o])·size, squared, so ±0 alike): a block whose differences equal those of the last pair
+  // computed — everywhere in an affine mapping — has that pair, without another log2.
+  const __m256 d = blockDifferences(v.yDown, s, t);
+  if (!cache.valid || _mm256_movemask_ps(_mm256_cmp_ps(d, _mm256_load_ps(cache.d), _CMP_EQ_OQ)) != 0xFF) {
+    float base[2];
+    const bool upTo1 = cache.lambdaUpTo1 <= 0.0f;
+    if (blockLambdaBase<kLlvm>(v, d, upTo1, base)) {
+      cache.lambda[0] = sample::lambdaFinal(v, base[0]);
+      cache.lambda[1] = sample::lambdaFinal(v, base[1]);
+    } else {
+      cache.lambda[0] = cache.lambda[1] = cache.lambdaUpTo1;
+    }
+    _mm256_store_ps(cache.d, d);
     cache.valid = true;
-    return cache.lambda;
-  };
+  }
   ++kA.lodQuads;
-  pA = sample::planForLambda<MinF, Filter::Linear, A>(v, lambdaOf(cA), kA);
+  pA = sample::planForLambda<MinF, Filter::Linear, A>(v, cache.lambda[0], kA);
   ++kB.lodQuads;
-  pB = sample::planForLambda<MinF, Filter::Linear, A>(v, lambdaOf(cB), kB);
+  pB = sample::planForLambda<MinF, Filter::Linear, A>(v, cache.lambda[1], kB);
 }
 
 constexpr unsigned kQuadALanes = 0x33, kQuadBLanes = 0xCC;
@@ -265,15 +366,15 @@ struct AosSampler {
   }
 };
 
-// The exact profile's sampler of a block: colours in [0, 1] per channel (SampleQuad.h finish:
-// the 0..255 result divided by 255).
+// The exact profile's sampler of a block: the filtered 0..255 values per channel, before
+// SampleQuad.h finish divides them by 255 (the core does, FusedBlock.h, or rounds them straight
+// to bytes when the environment passes the texel on).
 template <Filter MinF, WrapClass WC>
 struct ExactSampler {
   static constexpr Arith kArith = Arith::Exact;
   template <class Counters>
   GL_COMPAT_AVX2_INLINE static void sample(const SamplerView& v, F8 s, F8 t, bool liveA, bool liveB, Counters& k,
-                                           LodCache& cache, F8 (&out)[4]) {
-    F8 acc[4];
+                                           LodCache& cache, F8 (&acc)[4]) {
     if constexpr (MinF == Filter::Linear) {
       levelFloat<WC>(v.level[v.baseLevel], s, t, acc);
     } else {
@@ -297,9 +398,9 @@ struct ExactSampler {
         for (int c = 0; c < 4; ++c) acc[c] = select(quadA, acc[c], b[c]);
       }
     }
-    // acc is in [0, 255]: bilinear and mip lerps a + w·(b − a), w in [0, 1], stay between their
-    // ends in float (w·(b − a) rounds to at most |b − a|), so div255 is the quotient's bits.
-    for (int c = 0; c < 4; ++c) out[c] = div255(acc[c]);
+    // acc is in [+0, 255]: bilinear and mip lerps a + w·(b − a), w in [0, 1] (never NaN: the
+    // wraps' maxNaNLow take NaN coordinates to 0), stay between their ends in float (w·(b − a)
+    // rounds to at most |b − a|), so the core's div255 is the quotient's bits.
   }
 };
 

@@ -123,17 +123,34 @@ GL_COMPAT_AVX2_INLINE void storeRows(uint32_t* row0, uint32_t* row1, I8 v, unsig
   else if (live >> 4) _mm_maskstore_epi32(reinterpret_cast<int*>(row1), rowMask(live >> 4), hi);
 }
 
-// Lanes.h packUnorm8 on eight lanes (the SSE4 sequence per 128-bit half: min(255, v·255) keeps
-// NaN, cvtps2dq, unsigned-saturating packs, then bytes interleaved to RGBA words).
-GL_COMPAT_AVX2_INLINE I8 packUnorm8(F8 r, F8 g, F8 b, F8 a) {
-  const __m256 k255 = _mm256_set1_ps(255.0f);
-  auto cvt = [&](F8 v) GL_COMPAT_AVX2_LAMBDA { return _mm256_cvtps_epi32(_mm256_min_ps(k255, _mm256_mul_ps(v.v, k255))); };
-  const __m256i rg = _mm256_packus_epi32(cvt(r), cvt(g));
-  const __m256i ba = _mm256_packus_epi32(cvt(b), cvt(a));
+// Four channels of whole numbers in [0, 255] (as floats) to RGBA words: cvtps2dq (round half
+// to even), unsigned-saturating packs, then bytes interleaved (the tail of packUnorm8).
+GL_COMPAT_AVX2_INLINE I8 packRounded(F8 r, F8 g, F8 b, F8 a) {
+  const __m256i rg = _mm256_packus_epi32(_mm256_cvtps_epi32(r.v), _mm256_cvtps_epi32(g.v));
+  const __m256i ba = _mm256_packus_epi32(_mm256_cvtps_epi32(b.v), _mm256_cvtps_epi32(a.v));
   const __m256i planar = _mm256_packus_epi16(rg, ba);
   const __m256i interleave = _mm256_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15, 0, 4, 8, 12,
                                               1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
   return {_mm256_shuffle_epi8(planar, interleave)};
+}
+
+// Lanes.h packUnorm8 on eight lanes (the SSE4 sequence per 128-bit half: min(255, v·255) keeps
+// NaN, cvtps2dq, unsigned-saturating packs, then bytes interleaved to RGBA words).
+GL_COMPAT_AVX2_INLINE I8 packUnorm8(F8 r, F8 g, F8 b, F8 a) {
+  const __m256 k255 = _mm256_set1_ps(255.0f);
+  auto scale = [&](F8 v) GL_COMPAT_AVX2_LAMBDA { return F8{_mm256_min_ps(k255, _mm256_mul_ps(v.v, k255))}; };
+  return packRounded(scale(r), scale(g), scale(b), scale(a));
+}
+
+// Whether every lane is in [kNearOneLo, kNearOneHi] (NaN is not). The fused AoS environment
+// keeps every texel byte under a colour in that range — unorm8(b)·v·255 is within 255·2.4·10⁻⁷
+// of b, far from a rounding boundary — and a previous colour there packs to 255 (FusedPathTest
+// checks every byte with every float of the range): the colour acts as white (FusedBlock.h).
+constexpr float kNearOneLo = 0x1.fffff8p-1f, kNearOneHi = 0x1.000004p+0f;  // 1 − 4 ulp, 1 + 2 ulp
+GL_COMPAT_AVX2_INLINE bool allNearOne(F8 v) {
+  const __m256 in = _mm256_and_ps(_mm256_cmp_ps(v.v, _mm256_set1_ps(kNearOneLo), _CMP_GE_OQ),
+                                  _mm256_cmp_ps(v.v, _mm256_set1_ps(kNearOneHi), _CMP_LE_OQ));
+  return _mm256_movemask_ps(in) == 0xFF;
 }
 
 // Half h (0: lanes 0..3, 1: lanes 4..7) and back.

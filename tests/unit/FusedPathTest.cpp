@@ -197,6 +197,29 @@ TEST(FusedPathBytes, ModulateByWhiteKeepsEveryByte) {
   }
 }
 
+// The AoS shortcut under a perspective colour that is oow·(1/oow) (Lanes8.h allNearOne): every
+// float v in [kNearOneLo, kNearOneHi] times every unpacked byte, clamped and packed, is the byte,
+// and v alone packs to 255. The range must stay narrow: 0.998 would move byte 255 to 254.
+TEST(FusedPathBytes, ModulateByNearOneKeepsEveryByte) {
+  using gl_compat::lanes8::kNearOneHi;
+  using gl_compat::lanes8::kNearOneLo;
+  auto pack = [](float v) {
+    v = v > 0.0f ? v : 0.0f;
+    v = v < 1.0f ? v : 1.0f;
+    return std::nearbyint(std::fmin(255.0f, v * 255.0f));
+  };
+  int values = 0;
+  for (float v = kNearOneLo; v <= kNearOneHi; v = std::nextafter(v, 2.0f), ++values) {
+    EXPECT_EQ(pack(v), 255.0f) << v;
+    for (int b = 0; b < 256; ++b) {
+      volatile float colour = v;
+      EXPECT_EQ(pack(gl_compat::sample::unorm8ByMul(float(b)) * colour), float(b)) << "byte " << b << " v " << v;
+    }
+  }
+  EXPECT_EQ(values, 7);  // 1 − 4 ulp .. 1 + 2 ulp
+  EXPECT_NE(pack(gl_compat::sample::unorm8ByMul(255.0f) * 0.998f), 255.0f);
+}
+
 // lanes8::div255 (the exact profile's / 255 without a divide) against the IEEE quotient for every
 // float from +0 to 255 (all 1.1·10⁹ bit patterns; about half a second). Returns the mismatches.
 __attribute__((target("avx2,fma"))) uint64_t div255Mismatches() {
@@ -219,6 +242,27 @@ __attribute__((target("avx2,fma"))) uint64_t div255Mismatches() {
 TEST(FusedPathDivide, Div255IsTheQuotientOnTheWholeFilterRange) {
   if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) GTEST_SKIP() << "no AVX2/FMA";
   EXPECT_EQ(div255Mismatches(), 0u);
+}
+
+// The exact profile's byte shortcut (FusedBlock.h ByteEnv): for every float x from +0 to 255 (the
+// filtered values before the divide), the byte packUnorm8 makes of div255(x) — clamped, times
+// 255, rounded half to even — is x rounded half to even (packRounded). Returns the mismatches.
+__attribute__((target("avx2,fma"))) uint64_t roundedQuotientMismatches() {
+  using namespace gl_compat::lanes8;
+  uint64_t bad = 0;
+  constexpr uint32_t kLast = 0x437F0000u;  // 255.0f
+  for (uint32_t u = 0; u <= kLast; u += 8) {
+    const __m256i bits = _mm256_add_epi32(_mm256_set1_epi32(int(u)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    const F8 x{_mm256_castsi256_ps(bits)};
+    const F8 q = clamp01(div255(x));
+    const unsigned same = maskBits(eq(packUnorm8(q, q, q, q), packRounded(x, x, x, x)));
+    for (uint32_t k = 0; k < 8; ++k) bad += !(same >> k & 1u) && u + k <= kLast;
+  }
+  return bad;
+}
+TEST(FusedPathDivide, RoundedQuotientIsTheRoundedValue) {
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) GTEST_SKIP() << "no AVX2/FMA";
+  EXPECT_EQ(roundedQuotientMismatches(), 0u);
 }
 
 // End to end: a 256 x 1 texture holding every byte value in every channel, read at its texel
