@@ -14,7 +14,11 @@
 
 namespace gl_compat {
 namespace {
-thread_local Context* tCurrent = nullptr;
+// initial-exec: every vertex command reads it (glColor, glVertex: several reads per vertex), and
+// the general-dynamic model a shared library gets by default made each read a __tls_get_addr
+// call (6.5 % of list_bench's immediate-mode instructions). Mesa's own current-context pointer
+// is initial-exec for the same reason.
+[[gnu::tls_model("initial-exec")]] thread_local Context* tCurrent = nullptr;
 
 DepthFunc depthFuncFromGL(GLenum f) {
   switch (f) {

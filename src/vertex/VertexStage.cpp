@@ -137,8 +137,48 @@ struct Assembler {
       offTex = take(vs.texUnits != 0, 4 * (32 - __builtin_clz(unsigned(vs.texUnits) | 1u)));
       extraStride = at;
     }
-    if (vs.llvmpipeArithmetic) loadAs<true>(b);
+    if (lean && extraStride == 0 && plainVertices(b)) loadPlain(b);
+    else if (vs.llvmpipeArithmetic) loadAs<true>(b);
     else loadAs<false>(b);
+  }
+
+  // Filled triangles whose vertices carry a position and a colour only: no lighting, texture
+  // unit, texgen, fog, colour sum, user clip plane or per-vertex material. loadPlain computes
+  // for them exactly what loadAs computes (the same functions in the same order), without the
+  // per-vertex ClipVertex and the tests of the stages that are off (list_bench: 100k
+  // smooth triangles, the common case of an untextured scene).
+  bool plainVertices(const VertexBatch& b) const {
+    return !vs.lighting && !vs.needEye && !vs.needNormal && !vs.colorSum && !vs.fog && vs.texUnits == 0 &&
+           vs.numUserPlanes == 0 && !vs.materialSetups && b.mode != GL_POINTS && !vs.unfilled.active;
+  }
+  void loadPlain(const VertexBatch& b) {
+    const size_t n = b.pos.size();
+    outMask.resize(n);
+    leanVerts.resize(n);
+    extra.clear();
+    const Mat4 mvp = vs.mvp;  // a local copy: the stores below cannot alias it
+    const Vec4* pos = b.pos.data();
+    const Vec4* col = b.color.data();
+    LeanVertex* out = leanVerts.data();
+    uint32_t* mask = outMask.data();
+    bool any = false;
+    for (size_t i = 0; i < n; ++i) {
+      LeanVertex& lv = out[i];
+      lv.clip = transform(mvp, pos[i]);  // unfused, as loadAs
+      float d[kFrustumPlanes];
+      frustumDistances(lv.clip, d);
+      uint32_t m = 0;
+      for (int p = 0; p < kFrustumPlanes; ++p)
+        if (d[p] < 0.0f) m |= 1u << p;
+      if (!(std::isfinite(lv.clip.x) && std::isfinite(lv.clip.y) && std::isfinite(lv.clip.z) &&
+            std::isfinite(lv.clip.w)))
+        m |= 1u << 31;
+      for (int c = 0; c < 4; ++c) lv.color[c] = clamp01(col[i][c]);  // §2.14.6, lighting off
+      if (m == 0) windowOf(lv.clip, false, lv.win[0], lv.win[1], lv.win[2], lv.win[3]);
+      mask[i] = m;
+      any |= m != 0;
+    }
+    anyClipped |= any;
   }
 
   // User clip distances (eye space, §2.12) of an object-space position.
