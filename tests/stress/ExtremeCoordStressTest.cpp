@@ -214,6 +214,37 @@ TEST_P(ExtremeCoords, SharedEdgeCrossingTheEyePlaneStaysWatertight) {
   EXPECT_TRUE(ctx->guardsIntact());
 }
 
+// An edge 10^9 px long through the viewport, shared by a triangle whose third corner is as far
+// out (its clipped vertices need the clipper's double shadow: both ends of its edges lie far out
+// on either side of a plane) and one whose third corner is inside the viewport. The shadow is
+// chosen per crossing from the edge's two ends only (VertexStage.cpp clipPolygon), so both
+// triangles cut the shared edge at the same points: every pixel at most once, the coverage the
+// exact union.
+TEST_P(ExtremeCoords, FarSharedEdgeStaysWatertightWhenOneNeighbourIsNear) {
+  const float v[4][2] = {{-1e9f, -1e9f + 30}, {1e9f, 1e9f + 34}, {1e9f, -1e9f}, {10, 60}};
+  glColor3f(1, 1, 1);
+  glBegin(GL_TRIANGLES);
+  for (int k : {0, 1, 2, 1, 0, 3}) glVertex2f(v[k][0], v[k][1]);
+  glEnd();
+  const GLCompatStats s = gltest::stats();
+  const auto img = ctx->read();
+  const long long drawn = stress::countNonZero(img);
+  EXPECT_EQ(s.fragmentsShaded, static_cast<unsigned long long>(drawn)) << "pixels hit more than once";
+  // Window ortho: clip = (2x/64 - 1, 2y/64 - 1, 0, 1).
+  auto clip = [](const float* p) { return stress::Clip{2.0 * p[0] / kSize - 1, 2.0 * p[1] / kSize - 1, 0, 1}; };
+  const stress::Clip a[3] = {clip(v[0]), clip(v[1]), clip(v[2])}, b[3] = {clip(v[1]), clip(v[0]), clip(v[3])};
+  long long bad = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      if (stress::ambiguous(a, kSize, kSize, x, y) || stress::ambiguous(b, kSize, kSize, x, y)) continue;
+      const bool want = stress::covers(a, kSize, kSize, x + 0.5, y + 0.5) || stress::covers(b, kSize, kSize, x + 0.5, y + 0.5);
+      bad += want != (img[size_t(y) * kSize + size_t(x)] != 0);
+    }
+  EXPECT_EQ(bad, 0);
+  EXPECT_GT(drawn, kSize * kSize / 2);  // the far triangle alone covers about half
+  EXPECT_TRUE(ctx->guardsIntact());
+}
+
 INSTANTIATE_TEST_SUITE_P(Profiles, ExtremeCoords, gltest::kProfiles, gltest::profileName);
 
 }  // namespace
