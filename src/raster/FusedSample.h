@@ -115,19 +115,20 @@ GL_COMPAT_AVX2_INLINE Footprint footprint(const LevelView& L, const Taps& x, con
 
 GL_COMPAT_AVX2_INLINE VU8x16 bytes(__m128i v) { return reinterpret_cast<VU8x16>(v); }
 GL_COMPAT_AVX2_INLINE __m128i raw(VU8x16 v) { return reinterpret_cast<__m128i>(v); }
+// Sixteen bytes zero-extended to sixteen 16-bit lanes in one VPMOVZXBW (GCC lowers the generic
+// __builtin_convertvector to two 128-bit extensions, a byte shift and an insert).
+GL_COMPAT_AVX2_INLINE VU16x16 widen(__m128i v) { return reinterpret_cast<VU16x16>(_mm256_cvtepu8_epi16(v)); }
 // Each of four pixels' weights (byte 4k) on its four channels' 16-bit lanes.
 GL_COMPAT_AVX2_INLINE VU16x16 spreadWeights(__m128i w) {
-  const VU8x16 b = bytes(w);
-  return __builtin_convertvector(__builtin_shufflevector(b, b, 0, 0, 0, 0, 4, 4, 4, 4, 8, 8, 8, 8, 12, 12, 12, 12),
-                                 VU16x16);
+  return widen(_mm_shuffle_epi8(w, _mm_setr_epi8(0, 0, 0, 0, 4, 4, 4, 4, 8, 8, 8, 8, 12, 12, 12, 12)));
 }
 // SampleSimd8.h packedLinear2D's lerps on the four pixels of one half.
 GL_COMPAT_AVX2_INLINE __m128i bilerp8(__m128i t00, __m128i t10, __m128i t01, __m128i t11, __m128i wxv,
                                       __m128i wyv) {
-  const VU16x16 a = __builtin_convertvector(bytes(t00), VU16x16);
-  const VU16x16 b = __builtin_convertvector(bytes(t10), VU16x16);
-  const VU16x16 c = __builtin_convertvector(bytes(t01), VU16x16);
-  const VU16x16 d = __builtin_convertvector(bytes(t11), VU16x16);
+  const VU16x16 a = widen(t00);
+  const VU16x16 b = widen(t10);
+  const VU16x16 c = widen(t01);
+  const VU16x16 d = widen(t11);
   const VU16x16 wx = spreadWeights(wxv), wy = spreadWeights(wyv);
   const VU16x16 h = (a + (((b - a) * wx + 128) >> 8)) & 255;
   const VU16x16 v = (c + (((d - c) * wx + 128) >> 8)) & 255;
@@ -152,8 +153,8 @@ GL_COMPAT_AVX2_INLINE I8 levelAos(const LevelView& L, F8 s, F8 t) {
 // SampleSimd8.h lerpPacked with the weight of quad A on lanes 0, 1, 4, 5 and quad B's on the
 // others: in each half, 16-bit lanes 0..7 are quad A's two pixels, 8..15 quad B's.
 GL_COMPAT_AVX2_INLINE __m128i lerpHalf(__m128i p, __m128i q, const VU16x16& w) {
-  const VU16x16 a = __builtin_convertvector(bytes(p), VU16x16);
-  const VU16x16 b = __builtin_convertvector(bytes(q), VU16x16);
+  const VU16x16 a = widen(p);
+  const VU16x16 b = widen(q);
   return raw(__builtin_convertvector(a + (((b - a) * w + 128) >> 8), VU8x16));
 }
 GL_COMPAT_AVX2_INLINE I8 lerpPacked(I8 p, I8 q, int wA, int wB) {
