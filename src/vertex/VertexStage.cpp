@@ -510,7 +510,8 @@ struct Assembler {
   // ---- glPolygonMode LINE / POINT: the reference's unfilled stage (findings §7), after
   // clipping and the viewport, per decomposed triangle. flags bit i: edge e_i (e0 = a->b,
   // e1 = b->c, e2 = c->a) belongs to the polygon's boundary; it is drawn when the edge flag of
-  // its first vertex is true too. reset: the triangle starts a primitive (line stipple).
+  // its first vertex is true too. reset: the triangle restarts the line stipple (all but the
+  // second triangle of a quad and the later ones of a polygon, drawUnfilled; measured).
   bool edgeFlagOf(size_t i) const { return edgeFlags == nullptr || i >= edgeFlagCount || edgeFlags[i] != 0; }
 
   void unfilled(size_t i0, size_t i1, size_t i2, size_t prov, unsigned flags, bool reset) {
@@ -547,7 +548,9 @@ struct Assembler {
       const unsigned f = (fin[i - 1] ? 1u : 0u) | (i == n - 1 && fin[n - 1] ? 2u : 0u) | (i == 2 && fin[0] ? 4u : 0u);
       const ClipVertex* c[3] = {&in[i - 1], &in[i], &in[0]};
       WinVertex t[3] = {w[i - 1], w[i], w[0]};
-      unfilledWindow(t, c, f, pv, reset && i == 2);
+      // A clipped triangle restarts the stipple at its first piece whatever its place in the
+      // primitive (measured: the middle triangle of a GL_POLYGON, the second of a quad).
+      unfilledWindow(t, c, f, pv, i == 2);
     }
   }
 
@@ -595,6 +598,10 @@ struct Assembler {
     }
     if (mode == GL_LINE) {
       static constexpr int kOrder[3] = {2, 0, 1};  // the draw module's edge order (measured)
+      // The triangle restarts the stipple counter even when none of its edges is drawn
+      // (measured: a quad whose first triangle's edges are both hidden by glEdgeFlag starts its
+      // third edge at 0); hidden edges do not advance it. Only while the stipple is on.
+      if (reset && vs.line.stipple && vs.line.stippleCounter && !rs.sink) *vs.line.stippleCounter = 0.0f;
       bool first = reset;
       for (const int e : kOrder) {
         if (!((ef >> e) & 1u)) continue;
@@ -799,12 +806,15 @@ void drawUnfilled(Assembler& as, const VertexBatch& batch) {
       break;
     case GL_TRIANGLE_STRIP:
       for (size_t i = 0; i + 2 < n; ++i) {
-        if (i & 1) as.unfilled(i + 1, i, i + 2, i + 2, 7, i == 0);
-        else as.unfilled(i, i + 1, i + 2, i + 2, 7, i == 0);
+        // Every triangle of a strip or fan restarts the stipple, as in GL_TRIANGLES (measured:
+        // pattern 0x0001, each triangle's first edge starts at 0; feedback has a
+        // LINE_RESET_TOKEN per triangle).
+        if (i & 1) as.unfilled(i + 1, i, i + 2, i + 2, 7, true);
+        else as.unfilled(i, i + 1, i + 2, i + 2, 7, true);
       }
       break;
     case GL_TRIANGLE_FAN:
-      for (size_t i = 0; i + 2 < n; ++i) as.unfilled(0, i + 1, i + 2, i + 2, 7, i == 0);
+      for (size_t i = 0; i + 2 < n; ++i) as.unfilled(0, i + 1, i + 2, i + 2, 7, true);
       break;
     case GL_QUADS:
       for (size_t i = 0; i + 3 < n; i += 4) {
@@ -813,9 +823,10 @@ void drawUnfilled(Assembler& as, const VertexBatch& batch) {
       }
       break;
     case GL_QUAD_STRIP:
-      // Quad (v_{b+2}, v_b, v_{b+1}, v_{b+3}) split as GL_QUADS (measured).
+      // Quad (v_{b+2}, v_b, v_{b+1}, v_{b+3}) split as GL_QUADS (measured), each quad restarting
+      // the stipple as in GL_QUADS (measured: the second quad's first edge starts at 0).
       for (size_t b = 0; b + 3 < n; b += 2) {
-        as.unfilled(b + 2, b, b + 3, b + 3, 1 | 4, b == 0);
+        as.unfilled(b + 2, b, b + 3, b + 3, 1 | 4, true);
         as.unfilled(b, b + 1, b + 3, b + 3, 1 | 2, false);
       }
       break;
