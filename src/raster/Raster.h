@@ -59,6 +59,9 @@ struct RasterState {
   // Set when the context rasterizes with more than one thread (GL_COMPAT_THREADS): triangles
   // are kept there until finishRaster(). Null: each triangle is shaded as it is set up.
   std::unique_ptr<TileBinner> binner;
+  // The binner may keep triangles (set by the first one kept, cleared by finishRaster): until
+  // then small triangles are shaded at once (Rasterizer.cpp shadeOrKeep).
+  mutable bool binnerHolds = false;
 };
 
 // GL_COMPAT_THREADS=N (N >= 1), else std::thread::hardware_concurrency(); read by a context

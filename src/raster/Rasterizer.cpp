@@ -281,7 +281,15 @@ void shadeOrKeep(const RasterState& rs, const Setup& s, const RasterKey& key) {
   // The common textured keys: the fused core (FusedBlock.h; same pixels, fewer operations).
   if (!rs.forceGeneric && !rs.countSamples && key.texUnits == 1) core = fused::selectFusedCore(key, rs.tex);
   if (!core) core = selectCore(key, rs.forceGeneric);
-  if (rs.binner && !rs.countSamples) {
+  // A small triangle is shaded at once while the binner keeps nothing (the pixel order stays the
+  // submission order): keeping it costs two copies of its ~600-byte Setup and the binning, more
+  // than shading its few pixels (list_bench, 100k triangles of ~3x3 px at 512x512, 2 threads:
+  // 75 ms binned against 31 ms on one thread). Once one triangle is kept, the rest of the draw
+  // is kept too, until finishRaster.
+  constexpr int64_t kBinMinPixels = 64;
+  if (rs.binner && !rs.countSamples &&
+      (rs.binnerHolds || int64_t(s.x1 - s.x0) * int64_t(s.y1 - s.y0) >= kBinMinPixels)) {
+    rs.binnerHolds = true;
     rs.binner->add(s, key, core, *rs.fb, *rs.stats);
     return;
   }
@@ -305,6 +313,7 @@ unsigned rasterThreadsFromEnv() {
 
 void finishRaster(const RasterState& rs) {
   if (rs.binner) rs.binner->flush();
+  rs.binnerHolds = false;
 }
 
 bool rasterRunsGeneric(const RasterKey& key, bool forceGeneric) {

@@ -61,7 +61,8 @@ float convert(const uint8_t* p, GLenum type, bool normalized, bool imm) {
 // per component.
 inline void fetch(const ResolvedArray& a, size_t i, float* v, bool imm = false) {
   if (a.type == GL_FLOAT && i < a.count) {
-    std::memcpy(v, a.base + i * a.stride, size_t(a.size) * sizeof(float));
+    const uint8_t* p = a.base + i * a.stride;
+    for (int c = 0; c < a.size; ++c) v[c] = load<float>(p + 4 * c);  // sizes 1-4: no memcpy call
     return;
   }
   readElement(a, i, v, imm);
