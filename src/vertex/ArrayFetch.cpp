@@ -61,9 +61,14 @@ float convert(const uint8_t* p, GLenum type, bool normalized, bool imm) {
 // per component.
 inline void fetch(const ResolvedArray& a, size_t i, float* v, bool imm = false) {
   if (a.type == GL_FLOAT && i < a.count) {
+    // Fixed-size copies (inlined; a copy of size * 4 bytes was a memcpy call per element).
     const uint8_t* p = a.base + i * a.stride;
-    for (int c = 0; c < a.size; ++c) v[c] = load<float>(p + 4 * c);  // sizes 1-4: no memcpy call
-    return;
+    switch (a.size) {
+      case 4: std::memcpy(v, p, 16); return;
+      case 3: std::memcpy(v, p, 12); return;
+      case 2: std::memcpy(v, p, 8); return;
+      default: std::memcpy(v, p, 4); return;  // size 1 (the pointer commands allow 1-4)
+    }
   }
   readElement(a, i, v, imm);
 }
