@@ -31,6 +31,17 @@ inline unsigned char hashedTexelByte(int x, int y, int z, int c, unsigned seed) 
   }
 }
 
+// An axis-aligned rectangle at depth z as one GL_QUADS primitive, counter-clockwise (front-facing
+// under pixelOrtho).
+inline void rect(float x0, float y0, float x1, float y1, float z = 0.0f) {
+  glBegin(GL_QUADS);
+  glVertex3f(x0, y0, z);
+  glVertex3f(x1, y0, z);
+  glVertex3f(x1, y1, z);
+  glVertex3f(x0, y1, z);
+  glEnd();
+}
+
 // Eye z for a window depth d under pixelOrtho (depth range [0, 1]).
 inline float eyeZ(float d) { return 1.0f - 2.0f * d; }
 

@@ -7,14 +7,7 @@
 #include "CaseUtil.h"
 
 namespace {
-void rect(float x0, float y0, float x1, float y1, float z) {
-  glBegin(GL_QUADS);
-  glVertex3f(x0, y0, z);
-  glVertex3f(x1, y0, z);
-  glVertex3f(x1, y1, z);
-  glVertex3f(x0, y1, z);
-  glEnd();
-}
+using conf::rect;
 GLuint result(GLuint q) {
   GLuint v = 12345;
   glGetQueryObjectuiv(q, GL_QUERY_RESULT, &v);

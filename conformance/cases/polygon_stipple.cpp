@@ -37,14 +37,7 @@ void smoothTriangle(float w, float h) {
   glEnd();
 }
 
-void quad(float x0, float y0, float x1, float y1, float z = 0.0f) {
-  glBegin(GL_QUADS);
-  glVertex3f(x0, y0, z);
-  glVertex3f(x1, y0, z);
-  glVertex3f(x1, y1, z);
-  glVertex3f(x0, y1, z);
-  glEnd();
-}
+using conf::rect;
 
 }  // namespace
 
@@ -146,18 +139,18 @@ CONF_CASE(polygon_stipple_depth_stencil_query, "stipple stencil occlusion-query"
   glGenQueries(2, q);
   glBeginQuery(GL_SAMPLES_PASSED, q[0]);
   glColor3f(1, 0.5f, 0);
-  quad(4, 4, 44, 40, 0.5f);  // near
+  rect(4, 4, 44, 40, 0.5f);  // near
   glEndQuery(GL_SAMPLES_PASSED);
   glDisable(GL_POLYGON_STIPPLE);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
   glBeginQuery(GL_SAMPLES_PASSED, q[1]);
   glColor3f(0, 0.4f, 1);
-  quad(20, 10, 60, 46, -0.2f);  // far: visible through the holes only
+  rect(20, 10, 60, 46, -0.2f);  // far: visible through the holes only
   glEndQuery(GL_SAMPLES_PASSED);
   glDisable(GL_DEPTH_TEST);
   glStencilFunc(GL_EQUAL, 1, 0xff);
   glColor3f(1, 1, 1);
-  quad(0, 0, 30, 24);  // paints the stippled pixels of the first quad within it
+  rect(0, 0, 30, 24);  // paints the stippled pixels of the first quad within it
   GLuint n0 = 0, n1 = 0;
   glGetQueryObjectuiv(q[0], GL_QUERY_RESULT, &n0);
   glGetQueryObjectuiv(q[1], GL_QUERY_RESULT, &n1);
@@ -179,7 +172,7 @@ CONF_CASE(polygon_stipple_not_lines_points_pixels, "stipple polygon-mode", 80, 4
   glPolygonMode(GL_FRONT, GL_FILL);
   glPolygonMode(GL_BACK, GL_LINE);
   glColor3f(1, 0, 0);
-  quad(2, 2, 22, 22);  // front (CCW): filled and stippled
+  rect(2, 2, 22, 22);  // front (CCW): filled and stippled
   glColor3f(0, 1, 0);
   glBegin(GL_QUADS);  // back (CW): edges drawn whole
   glVertex2f(26.5f, 2.5f);
@@ -190,7 +183,7 @@ CONF_CASE(polygon_stipple_not_lines_points_pixels, "stipple polygon-mode", 80, 4
   glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
   glPointSize(3);
   glColor3f(0, 0, 1);
-  quad(52.5f, 4.5f, 74.5f, 20.5f);
+  rect(52.5f, 4.5f, 74.5f, 20.5f);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glPointSize(1);
   glColor3f(1, 1, 0);
@@ -229,7 +222,7 @@ CONF_CASE(polygon_stipple_push_pop_blend, "stipple push-pop blend", 72, 72) {
   glPolygonStipple(b);
   glDisable(GL_POLYGON_STIPPLE);
   glColor3f(0.2f, 0.2f, 0.2f);
-  quad(0, 0, 72, 8);  // unstippled strip
+  rect(0, 0, 72, 8);  // unstippled strip
   glPopAttrib();
   conf::record("enabled_after_pop", glIsEnabled(GL_POLYGON_STIPPLE));
   GLubyte back[128];
@@ -241,7 +234,7 @@ CONF_CASE(polygon_stipple_push_pop_blend, "stipple push-pop blend", 72, 72) {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE);
   for (int k = 0; k < 4; ++k) {
     glColor4f(k == 0 || k == 3 ? 0.9f : 0.1f, k == 1 || k == 3 ? 0.9f : 0.1f, k == 2 ? 0.9f : 0.1f, 0.6f);
-    quad(4.0f + 13.0f * float(k), 12.0f + 9.0f * float(k), 40.0f + 13.0f * float(k), 40.0f + 9.0f * float(k));
+    rect(4.0f + 13.0f * float(k), 12.0f + 9.0f * float(k), 40.0f + 13.0f * float(k), 40.0f + 9.0f * float(k));
   }
   conf::record("error", glGetError());
 }

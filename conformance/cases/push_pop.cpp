@@ -48,14 +48,7 @@ void recOn(const char* key, GLenum cap) { conf::record(key, glIsEnabled(cap)); }
 
 void recErr(const char* key) { conf::record(key, glGetError()); }
 
-void rect(float x0, float y0, float x1, float y1, float z = 0.0f) {
-  glBegin(GL_QUADS);
-  glVertex3f(x0, y0, z);
-  glVertex3f(x1, y0, z);
-  glVertex3f(x1, y1, z);
-  glVertex3f(x0, y1, z);
-  glEnd();
-}
+using conf::rect;
 
 // A rectangle with texture coordinates 0..1 on unit 0 and unit 1.
 void texRect(float x0, float y0, float x1, float y1) {

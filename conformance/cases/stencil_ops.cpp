@@ -8,14 +8,7 @@
 
 namespace {
 
-void quad(float x0, float y0, float x1, float y1, float z = 0) {
-  glBegin(GL_QUADS);
-  glVertex3f(x0, y0, z);
-  glVertex3f(x1, y0, z);
-  glVertex3f(x1, y1, z);
-  glVertex3f(x0, y1, z);
-  glEnd();
-}
+using conf::rect;
 
 // Shows stencil values 0..n-1 as colours: one EQUAL pass per value.
 void showStencil(int w, int h, int n) {
@@ -25,7 +18,7 @@ void showStencil(int w, int h, int n) {
   for (int v = 0; v < n; ++v) {
     glStencilFunc(GL_EQUAL, v, 0xff);
     glColor3f(float(v % 3) * 0.45f, float((v / 3) % 3) * 0.45f, float(v % 5) * 0.24f);
-    quad(0, 0, float(w), float(h));
+    rect(0, 0, float(w), float(h));
   }
 }
 
@@ -38,9 +31,9 @@ CONF_CASE(stencil_incr_overlap_count, "stencil", 64, 64) {
   glStencilFunc(GL_ALWAYS, 0, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  quad(4, 4, 40, 40);
-  quad(20, 10, 60, 50);
-  quad(10, 24, 50, 60);
+  rect(4, 4, 40, 40);
+  rect(20, 10, 60, 50);
+  rect(10, 24, 50, 60);
   glBegin(GL_TRIANGLES);
   glVertex2f(0, 0);
   glVertex2f(64, 30);
@@ -63,7 +56,7 @@ CONF_CASE(stencil_each_op_zpass, "stencil", 64, 16) {
   for (int k = 0; k < 8; ++k) {
     glStencilFunc(GL_ALWAYS, 7, 0xff);
     glStencilOp(GL_KEEP, GL_KEEP, ops[k]);
-    for (int rep = 0; rep < 2; ++rep) quad(float(k * 8), 0, float(k * 8 + 8), 16);
+    for (int rep = 0; rep < 2; ++rep) rect(float(k * 8), 0, float(k * 8 + 8), 16);
   }
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   const int values[] = {0, 1, 3, 7, 254, 255, 249};
@@ -71,7 +64,7 @@ CONF_CASE(stencil_each_op_zpass, "stencil", 64, 16) {
   for (int i = 0; i < 7; ++i) {
     glStencilFunc(GL_EQUAL, values[i], 0xff);
     glColor3f(float(i) / 6.0f, 1.0f - float(i) / 6.0f, float(i & 1));
-    quad(0, 0, 64, 16);
+    rect(0, 0, 64, 16);
   }
 }
 
@@ -83,21 +76,21 @@ CONF_CASE(stencil_wrap_ends, "stencil", 32, 16) {
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glStencilFunc(GL_ALWAYS, 0, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_DECR_WRAP);
-  quad(0, 0, 16, 16);  // 0 -> 255
+  rect(0, 0, 16, 16);  // 0 -> 255
   glStencilOp(GL_KEEP, GL_KEEP, GL_DECR);
-  quad(16, 0, 32, 16);  // 0 stays 0
+  rect(16, 0, 32, 16);  // 0 stays 0
   glStencilOp(GL_KEEP, GL_KEEP, GL_INCR_WRAP);
-  quad(0, 0, 8, 16);  // 255 -> 0
+  rect(0, 0, 8, 16);  // 255 -> 0
   glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-  quad(8, 0, 16, 8);  // 255 stays 255
+  rect(8, 0, 16, 8);  // 255 stays 255
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
   glStencilFunc(GL_EQUAL, 255, 0xff);
   glColor3f(1, 0, 0);
-  quad(0, 0, 32, 16);
+  rect(0, 0, 32, 16);
   glStencilFunc(GL_EQUAL, 0, 0xff);
   glColor3f(0, 1, 0);
-  quad(0, 0, 32, 16);
+  rect(0, 0, 32, 16);
 }
 
 // fail / zfail / zpass separately: a depth-tested quad over a half-near, half-far base, with a
@@ -106,18 +99,18 @@ CONF_CASE(stencil_fail_zfail_zpass, "stencil depth", 64, 64) {
   conf::pixelOrtho(64, 64);
   glEnable(GL_DEPTH_TEST);
   glColor3f(0.3f, 0.3f, 0.3f);
-  quad(0, 0, 32, 64, 0.8f);   // near base (left)
-  quad(32, 0, 64, 64, -0.8f);  // far base (right)
+  rect(0, 0, 32, 64, 0.8f);   // near base (left)
+  rect(32, 0, 64, 64, -0.8f);  // far base (right)
   glEnable(GL_STENCIL_TEST);
   glClearStencil(0);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glStencilFunc(GL_ALWAYS, 2, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-  quad(0, 40, 64, 64, 0.95f);  // top band = 2
+  rect(0, 40, 64, 64, 0.95f);  // top band = 2
   glStencilFunc(GL_NOTEQUAL, 2, 0xff);  // fails on the top band
   glStencilOp(GL_INVERT, GL_INCR, GL_REPLACE);
   glDepthMask(GL_FALSE);
-  quad(8, 8, 56, 56, 0.0f);  // zfail on the left, zpass (REPLACE 2) on the right, fail (INVERT) on top
+  rect(8, 8, 56, 56, 0.0f);  // zfail on the left, zpass (REPLACE 2) on the right, fail (INVERT) on top
   glDepthMask(GL_TRUE);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   const int values[] = {1, 2, 253};
@@ -127,7 +120,7 @@ CONF_CASE(stencil_fail_zfail_zpass, "stencil depth", 64, 64) {
   for (int i = 0; i < 3; ++i) {
     glStencilFunc(GL_EQUAL, values[i], 0xff);
     glColor3fv(cols[i]);
-    quad(0, 0, 64, 64);
+    rect(0, 0, 64, 64);
   }
 }
 
@@ -139,7 +132,7 @@ CONF_CASE(stencil_each_func, "stencil", 64, 64) {
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   for (int v = 0; v < 8; ++v) {
     glStencilFunc(GL_ALWAYS, v, 0xff);
-    quad(float(v * 8), 0, float(v * 8 + 8), 64);
+    rect(float(v * 8), 0, float(v * 8 + 8), 64);
   }
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -147,7 +140,7 @@ CONF_CASE(stencil_each_func, "stencil", 64, 64) {
   for (int f = 0; f < 8; ++f) {
     glStencilFunc(funcs[f], 4, 0xff);
     glColor3f(float(f & 1), float((f >> 1) & 1), float((f >> 2) & 1) * 0.8f + 0.2f);
-    quad(0, float(f * 8), 64, float(f * 8 + 8));
+    rect(0, float(f * 8), 64, float(f * 8 + 8));
   }
 }
 
@@ -162,19 +155,19 @@ CONF_CASE(stencil_value_and_write_masks, "stencil", 48, 48) {
   glStencilFunc(GL_ALWAYS, 0xF5, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   glStencilMask(0x3C);
-  quad(0, 0, 24, 48);  // left: (0x81 & ~0x3C) | (0xF5 & 0x3C) = 0xB5
+  rect(0, 0, 24, 48);  // left: (0x81 & ~0x3C) | (0xF5 & 0x3C) = 0xB5
   glStencilMask(0xff);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
   glStencilFunc(GL_EQUAL, 0xB5, 0xff);
   glColor3f(1, 0, 0);
-  quad(0, 0, 48, 24);
+  rect(0, 0, 48, 24);
   glStencilFunc(GL_EQUAL, 0x04, 0x0C);  // 0xB5 & 0x0C = 0x04; 0x81 & 0x0C = 0
   glColor3f(0, 1, 0);
-  quad(0, 24, 48, 48);
+  rect(0, 24, 48, 48);
   glStencilFunc(GL_EQUAL, 0x300, 0xff);  // reference clamped to 255: no match with 0x81
   glColor3f(0, 0, 1);
-  quad(20, 20, 28, 28);
+  rect(20, 20, 28, 28);
 }
 
 // The stencil decal: a ground quad writes 1 where it is visible; a decal coplanar with it is
@@ -192,11 +185,11 @@ CONF_CASE(stencil_decal_multipass, "stencil depth", 64, 64) {
   glStencilFunc(GL_ALWAYS, 1, 0xff);
   glStencilOp(GL_KEEP, GL_ZERO, GL_REPLACE);
   glColor3f(0.3f, 0.6f, 0.3f);
-  quad(-1.5f, -1.5f, 1.5f, 1.5f);  // ground: stencil 1 where visible
+  rect(-1.5f, -1.5f, 1.5f, 1.5f);  // ground: stencil 1 where visible
   glStencilFunc(GL_ALWAYS, 0, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   glColor3f(0.5f, 0.4f, 0.3f);
-  quad(-0.3f, -0.3f, 0.3f, 0.3f, 0.6f);  // an occluder above the ground: stencil 0, depth
+  rect(-0.3f, -0.3f, 0.3f, 0.3f, 0.6f);  // an occluder above the ground: stencil 0, depth
   glDisable(GL_DEPTH_TEST);
   glStencilFunc(GL_EQUAL, 1, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -255,7 +248,7 @@ CONF_CASE(stencil_capping_clip_plane, "stencil", 64, 64) {
   glStencilFunc(GL_EQUAL, 1, 1);
   glLoadIdentity();
   glColor3f(1, 0.2f, 0.2f);
-  quad(-2, -2, 2, 2, -1.5f);  // the cap where parity is odd
+  rect(-2, -2, 2, 2, -1.5f);  // the cap where parity is odd
 }
 
 // Stencil state: defaults, set values, ref clamping in the query, bad enums, glClearStencil.
