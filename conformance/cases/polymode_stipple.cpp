@@ -268,3 +268,67 @@ CONF_CASE(polymode_stipple_draws, "stipple polygon-mode lines", 128, 96) {
   v(60.5f, 70.5f);
   glEnd();
 }
+
+// Faces drawn FILL or POINT while the other face is LINE (glPolygonMode per face): a filled
+// face restarts the count wherever it stands in the primitive, and so does each point a POINT
+// face draws; a culled triangle restarts nothing. Each restart shows on a LINE_STRIP whose first
+// segment is clipped away (its second segment goes on from the count left before it).
+CONF_CASE(polymode_stipple_mixed_faces, "stipple polygon-mode lines", 96, 96) {
+  setup(96, 96, 1, 0x0001);
+  auto clippedStrip = [](float y) {
+    glBegin(GL_LINE_STRIP);
+    v(-30.5f, y);
+    v(-10.5f, y);
+    v(60.5f, y);
+    glEnd();
+  };
+  glPolygonMode(GL_FRONT, GL_LINE);
+  glPolygonMode(GL_BACK, GL_FILL);
+  glColor3f(1, 1, 1);
+  advance5(93.5f);
+  glBegin(GL_QUADS);  // bow tie: first triangle front (LINE), second back (FILL)
+  v(10.0f, 10.0f);
+  v(30.0f, 10.0f);
+  v(5.0f, 5.0f);
+  v(10.0f, 30.0f);
+  glEnd();
+  clippedStrip(90.5f);
+  glPolygonMode(GL_BACK, GL_POINT);
+  glColor3f(1, 1, 0);
+  advance5(87.5f);
+  glBegin(GL_QUADS);  // second triangle back (POINT)
+  v(40.0f, 10.0f);
+  v(60.0f, 10.0f);
+  v(35.0f, 5.0f);
+  v(40.0f, 30.0f);
+  glEnd();
+  clippedStrip(84.5f);
+  glPolygonMode(GL_BACK, GL_LINE);
+  glEnable(GL_CULL_FACE);  // the polygon's first triangle is culled: no restart
+  glColor3f(0, 1, 1);
+  advance5(81.5f);
+  glBegin(GL_POLYGON);
+  v(64.5f, 44.5f);
+  v(84.5f, 44.5f);
+  v(84.5f, 24.5f);
+  v(84.5f, 74.5f);
+  glEnd();
+  clippedStrip(78.5f);
+  glDisable(GL_CULL_FACE);
+  // A self-intersecting polygon, partly clipped, front FILL and back LINE, factor 2.
+  glPolygonMode(GL_FRONT, GL_FILL);
+  glPolygonMode(GL_BACK, GL_LINE);
+  glLineStipple(2, 0x3F07);
+  glColor3f(1, 0.5f, 0.5f);
+  glBegin(GL_POLYGON);
+  v(79.2896f, 43.8174f);
+  v(149.642f, 167.712f);
+  v(30.7476f, -25.0703f);
+  v(58.0444f, 69.3281f);
+  v(140.004f, 125.343f);
+  v(8.11133f, 35.2051f);
+  v(79.0752f, 82.3521f);
+  v(5.29395f, 21.0732f);
+  v(72.4731f, 90.2461f);
+  glEnd();
+}

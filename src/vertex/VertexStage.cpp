@@ -554,6 +554,13 @@ struct Assembler {
     }
   }
 
+  // The line stipple counter back to 0 (GL 1.5 §3.4.2; where polygon modes restart it is the
+  // implementation's choice, the reference's is measured in conformance/cases/polymode_stipple.cpp).
+  // Only while the stipple is on (the counter is not touched otherwise), never in feedback.
+  void restartStipple() const {
+    if (vs.line.stipple && vs.line.stippleCounter && !rs.sink) *vs.line.stippleCounter = 0.0f;
+  }
+
   // One triangle in window coordinates: cull, face, two-sided colours, offset, then edges or
   // points (findings §7.2), or the filled triangle for a FILL face.
   void unfilledWindow(WinVertex* w, const ClipVertex* const* c, unsigned ef, const ClipVertex& pv, bool reset) {
@@ -580,6 +587,10 @@ struct Assembler {
     }
     const GLenum mode = vs.unfilled.mode[front ? 0 : 1];
     if (mode == GL_FILL) {
+      // A filled face restarts the line stipple, whatever its place in the primitive (measured:
+      // a segment, a bow-tie quad whose first triangle is a LINE front face and its second a
+      // FILL back face, then a strip whose first segment is clipped away: the strip starts at 0).
+      restartStipple();
       rasterTriangle(rs, w[0], w[1], w[2], flat, flatSpec);
       return;
     }
@@ -601,7 +612,7 @@ struct Assembler {
       // The triangle restarts the stipple counter even when none of its edges is drawn
       // (measured: a quad whose first triangle's edges are both hidden by glEdgeFlag starts its
       // third edge at 0); hidden edges do not advance it. Only while the stipple is on.
-      if (reset && vs.line.stipple && vs.line.stippleCounter && !rs.sink) *vs.line.stippleCounter = 0.0f;
+      if (reset) restartStipple();
       bool first = reset;
       for (const int e : kOrder) {
         if (!((ef >> e) & 1u)) continue;
@@ -612,6 +623,9 @@ struct Assembler {
     }
     for (int i = 0; i < 3; ++i) {  // GL_POINT: vertex i if edge e_i is drawn
       if (!((ef >> i) & 1u)) continue;
+      // Each point a POINT face draws restarts the line stipple, whatever the triangle's place
+      // (measured as for FILL; a POINT quad whose edge flags are all false restarts nothing).
+      restartStipple();
       WinVertex p = w[i];
       if (!rs.key.smooth) {
         for (int k = 0; k < 4; ++k) p.color[k] = flat[k];
