@@ -136,3 +136,18 @@ CONF_CASE(copy_pixels_depth_stencil, "copypixels", 64, 32) {
   glDisable(GL_STENCIL_TEST);
   conf::record("err", glGetError());
 }
+
+// COLOR copies at fractional zooms: the reference draws the copy with the textured quad of
+// glDrawPixels, so centres on a zoomed pixel's boundary show the same image pixel as there.
+CONF_CASE(copy_pixels_zoom_fractional, "copypixels", 90, 60) {
+  conf::pixelOrtho(90, 60);
+  background(24, 16);
+  const float zooms[][2] = {{1.5f, 1.25f}, {-0.75f, 2.5f}, {2.5f, -1.5f}, {0.5f, 0.5f}};
+  const int at[][2] = {{26, 0}, {88, 2}, {26, 59}, {2, 20}};
+  for (int i = 0; i < 4; ++i) {
+    glPixelZoom(zooms[i][0], zooms[i][1]);
+    glRasterPos2i(at[i][0], at[i][1]);
+    glCopyPixels(0, 0, 12, 8, GL_COLOR);
+  }
+  glPixelZoom(1, 1);
+}

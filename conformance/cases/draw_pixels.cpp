@@ -330,3 +330,35 @@ CONF_CASE(draw_pixels_zoom_fractional, "drawpixels", 96, 64) {
   }
   glPixelZoom(1, 1);
 }
+
+// The boundaries of fractional zooms on pixel centres, in a window whose size is no power of two
+// (the reference's clip-space round trip then moves the quad's corners by an ulp): the four sign
+// combinations, images whose diagonal passes exactly through pixel centres (4 x 6 at 1.25 x 1.5),
+// once straight to the framebuffer and once through the fragment pipeline (depth test ALWAYS and
+// blending), which the reference draws with the same textured quad (state/PixelDraw.cpp).
+CONF_CASE(draw_pixels_zoom_ties, "drawpixels", 100, 60) {
+  conf::pixelOrtho(100, 60);
+  static unsigned char a[9 * 7 * 4], b[4 * 6 * 4];
+  makeImage(a, 9, 7, 11);
+  makeImage(b, 4, 6, 12);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const float zooms[][2] = {{1.25f, 1.5f}, {-1.5f, 2.5f}, {1.75f, -0.5f}, {-0.75f, -1.5f}, {0.5f, 1.25f}};
+  const float at[][2] = {{1, 1}, {30, 3}, {33, 29}, {49, 27}, {3, 30}};
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_ALWAYS);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_ZERO);
+    }
+    for (int i = 0; i < 5; ++i) {
+      glPixelZoom(zooms[i][0], zooms[i][1]);
+      glRasterPos2f(at[i][0] + 50.0f * float(pass), at[i][1]);
+      if (i % 2 == 0) glDrawPixels(4, 6, GL_RGBA, GL_UNSIGNED_BYTE, b);
+      else glDrawPixels(9, 7, GL_RGBA, GL_UNSIGNED_BYTE, a);
+    }
+  }
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glPixelZoom(1, 1);
+}

@@ -53,6 +53,11 @@ void shadePixelRect(const RasterState& rs, const PixelRect& r) {
     const uint32_t flat = pack(r.color);
     for (int y = y0; y < y1; ++y) {
       uint32_t* row = fb.color.data() + size_t(y) * size_t(fb.width);
+      if (r.srcIndex) {
+        const uint32_t* idx = r.srcIndex + size_t(y - r.y0) * size_t(r.x1 - r.x0);
+        for (int x = x0; x < x1; ++x) row[x] = r.rgba ? pack(r.rgba + 4 * size_t(idx[x - r.x0])) : flat;
+        continue;
+      }
       const size_t srcRow = size_t(r.srcRow[y - r.y0]) * size_t(r.imageWidth);
       for (int x = x0; x < x1; ++x)
         row[x] = r.rgba ? pack(r.rgba + 4 * (srcRow + size_t(r.srcCol[x - r.x0]))) : flat;
@@ -75,7 +80,8 @@ void shadePixelRect(const RasterState& rs, const PixelRect& r) {
         const int px = qx + (i & 1), py = qy + (i >> 1);
         if (px < x0 || px >= x1 || py < y0 || py >= y1) continue;
         live |= 1u << i;
-        const size_t at = size_t(r.srcRow[py - r.y0]) * size_t(r.imageWidth) + size_t(r.srcCol[px - r.x0]);
+        const size_t at = r.srcIndex ? size_t(r.srcIndex[size_t(py - r.y0) * size_t(r.x1 - r.x0) + size_t(px - r.x0)])
+                                     : size_t(r.srcRow[py - r.y0]) * size_t(r.imageWidth) + size_t(r.srcCol[px - r.x0]);
         if (r.rgba) col[i] = r.rgba + 4 * at;
         if (r.depth) z[i] = r.depth[at];
       }

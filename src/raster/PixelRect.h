@@ -19,6 +19,10 @@ struct PixelRect {
   const int* srcCol = nullptr;
   const int* srcRow = nullptr;
   int imageWidth = 0;
+  // When set, overrides srcCol/srcRow: the image pixel (row · imageWidth + column) of window pixel
+  // (x0 + i, y0 + j) is srcIndex[j · (x1 − x0) + i] — for a mapping that is not separable (the
+  // llvmpipe profile's zoomed images, state/PixelDraw.cpp).
+  const uint32_t* srcIndex = nullptr;
   // Per image pixel (row-major, row 0 at the bottom): RGBA floats as the fragment's primary
   // colour (null: `color` for every fragment), window z in [0, 1] (null: `z`).
   const float* rgba = nullptr;

@@ -20,8 +20,9 @@ enum class PixelKind : uint8_t { Color, ColorIndex, Depth, Stencil };
 struct PixelSource {
   int w = 0, h = 0;
   PixelKind kind = PixelKind::Color;
-  // The reference holds the image upside down (a copy of its y-down framebuffer): only visible
-  // through its MAP_COLOR bug (PixelDraw.cpp), which samples the image at a computed row.
+  // The reference holds the image upside down (a copy of its y-down framebuffer): visible
+  // through its MAP_COLOR bug (PixelDraw.cpp), which samples the image at a computed row, and
+  // in which row a centre on a zoomed row boundary shows (lpQuadMap, PixelDraw.cpp).
   bool rowsFlipped = false;
   // Colour as the reference holds it before pixel transfer: floats for GL_FLOAT images,
   // normalised integers otherwise (findings §3.4); RGBA after the format's expansion.
