@@ -85,8 +85,8 @@ CONF_CASE(copy_pixels_depth_stencil, "copypixels", 64, 32) {
   conf::pixelOrtho(64, 32);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   static float z[32 * 8];
-  // Depth below 0.375 only: the reference's copied depth is exact there but 1 or 2 units of z24
-  // high in [0.375, 0.5) and [0.75, 1) (probed on 10,240 values; the conversion is not settled).
+  // Depth below 0.375 only, where every conversion agrees; copy_pixels_depth_range covers the
+  // rest (the reference's two-pass conversion, api_copy_pixels.cpp).
   for (int i = 0; i < 32 * 8; ++i) z[i] = float((i * 13) % 32) / 32.0f * 0.37f;
   static unsigned char s[32 * 8];
   for (int i = 0; i < 32 * 8; ++i) s[i] = (unsigned char)(i * 11);
@@ -150,4 +150,47 @@ CONF_CASE(copy_pixels_zoom_fractional, "copypixels", 90, 60) {
     glCopyPixels(0, 0, 12, 8, GL_COLOR);
   }
   glPixelZoom(1, 1);
+}
+
+// DEPTH copies over the whole range [0, 1]: the reference converts the copied z24 twice through
+// float (k · fl(1/(2^24 − 1)), then round(· (2^24 − 1))), which leaves depths below 0.375 and in
+// [0.5, 0.75) unchanged, rounds odd values in [0.375, 0.5) up by one and raises [0.75, 1) by two
+// units (clamped at 1). The copied values are recorded; a zoomed copy too.
+CONF_CASE(copy_pixels_depth_range, "copypixels", 64, 24) {
+  conf::pixelOrtho(64, 24);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  static float z[64 * 4];
+  unsigned h = 2166136261u;
+  for (int i = 0; i < 64 * 4; ++i) {
+    h = (h ^ unsigned(i)) * 16777619u;
+    z[i] = float(double((h ^ (h >> 11)) & 0xffffffu) / 16777215.0);
+  }
+  z[0] = 0, z[1] = 1, z[2] = 0.375f, z[3] = 0.75f, z[4] = float(16777214.0 / 16777215.0);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glColor3f(0.3f, 0.5f, 0.7f);
+  glWindowPos2i(0, 0);
+  glDrawPixels(64, 4, GL_DEPTH_COMPONENT, GL_FLOAT, z);
+  glColor3f(0.8f, 0.3f, 0.2f);
+  glWindowPos2i(0, 6);
+  glCopyPixels(0, 0, 64, 4, GL_DEPTH);
+  glPixelZoom(1.5f, 2);
+  glWindowPos2i(3, 12);
+  glCopyPixels(0, 0, 40, 4, GL_DEPTH);
+  glPixelZoom(1, 1);
+  GLuint d[64], e[64];
+  glReadPixels(0, 6, 64, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, d);
+  glReadPixels(0, 12, 64, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, e);
+  for (int i = 0; i < 64; ++i) {
+    char k[16];
+    std::snprintf(k, sizeof k, "z%d", i);
+    conf::record(k, double(d[i] >> 8));
+    std::snprintf(k, sizeof k, "zz%d", i);
+    conf::record(k, double(e[i] >> 8));
+  }
+  glDepthFunc(GL_LESS);
+  glColor3f(0.9f, 0.8f, 0.1f);
+  glRectf(0, 0, 64, 24);  // z = 0.5: shows where the depth is above it
+  glDisable(GL_DEPTH_TEST);
+  conf::record("err", glGetError());
 }

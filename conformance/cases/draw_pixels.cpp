@@ -362,3 +362,36 @@ CONF_CASE(draw_pixels_zoom_ties, "drawpixels", 100, 60) {
   glDisable(GL_DEPTH_TEST);
   glPixelZoom(1, 1);
 }
+
+// DEPTH_COMPONENT images of GL_UNSIGNED_INT: the reference keeps the top 23 bits of each value
+// (its 32-bit unorm depth texture is sampled through a float mantissa), so the stored z24 is
+// round(((u >> 9) / 2^23) · 2^23 / (2^23 − 1) · (2^24 − 1)), one unit off u / (2^32 − 1) for
+// about half of all values. The stored depths are recorded and shown against a depth-tested quad.
+CONF_CASE(draw_pixels_depth_uint, "drawpixels", 64, 16) {
+  conf::pixelOrtho(64, 16);
+  static GLuint z[64 * 8];
+  unsigned h = 2166136261u;
+  for (int i = 0; i < 64 * 8; ++i) {
+    h = (h ^ unsigned(i)) * 16777619u;
+    z[i] = h ^ (h >> 13);
+  }
+  z[0] = 0, z[1] = 0xffffffffu, z[2] = 0x80000000u, z[3] = 0x7fffffffu, z[4] = 0x000001ffu, z[5] = 0x00000200u;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glColor3f(0.2f, 0.4f, 0.6f);
+  glWindowPos2i(0, 0);
+  glDrawPixels(64, 8, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z);
+  GLuint d[64];
+  glReadPixels(0, 0, 64, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, d);
+  for (int i = 0; i < 64; ++i) {
+    char k[16];
+    std::snprintf(k, sizeof k, "z%d", i);
+    conf::record(k, double(d[i] >> 8));
+  }
+  glDepthFunc(GL_LESS);
+  glColor3f(0.9f, 0.5f, 0.1f);
+  glRectf(0, 0, 64, 16);  // z = 0.5: shows where the drawn depth is above it
+  glDisable(GL_DEPTH_TEST);
+  errorKey("err");
+}

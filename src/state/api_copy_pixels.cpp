@@ -5,8 +5,10 @@
 // through the write mask. The reference behaves as if the whole source were read before any
 // pixel is written (findings §4: heavy overlaps copy exactly); drawPixelSource reads the source
 // pixels it needs into a sub-image before drawing, which gives that. Source pixels outside the
-// framebuffer are undefined (§4.3.2): they read as 0 here.
+// framebuffer are undefined (§4.3.2): they read as 0 here. The llvmpipe profile converts copied
+// z24 depth as the reference does (FramebufferPixels::depth).
 #include <algorithm>
+#include <cmath>
 
 #include "state/Context.h"
 #include "state/DrawPixels.h"
@@ -18,7 +20,8 @@ namespace {
 
 class FramebufferPixels final : public PixelSource {
  public:
-  FramebufferPixels(const Framebuffer& fb, int x, int y, int width, int height, PixelKind k) : fb_(fb), x_(x), y_(y) {
+  FramebufferPixels(const Framebuffer& fb, int x, int y, int width, int height, PixelKind k, bool llvmpipe)
+      : fb_(fb), x_(x), y_(y), llvmpipe_(llvmpipe) {
     w = width;
     h = height;
     kind = k;
@@ -33,7 +36,17 @@ class FramebufferPixels final : public PixelSource {
     const long long idx = index0(i, j);
     if (idx < 0) return 0.0f;
     if (fb_.depthBits == 16) return float(fb_.depth16[size_t(idx)]) / 65535.0f;
-    return float(double(fb_.depth32[size_t(idx)]) / 16777215.0);
+    const uint32_t k = fb_.depth32[size_t(idx)];
+    if (!llvmpipe_) return float(double(k) / 16777215.0);
+    // The reference's z24 copy passes twice through its depth texture (a blit into a temporary
+    // z24 texture, then the textured quad): each pass reads f = k · fl(1/(2^24 − 1)) in float and
+    // writes round(f · (2^24 − 1)). Two passes measured on Mesa 22.3.6 give the copied depth of
+    // 20,480 random values exactly (one pass or k/(2^24 − 1) miss up to 2 units in [0.375, 0.5)
+    // and [0.75, 1)); the second pass's write is the fragment pipeline's, so this returns the
+    // second read.
+    const float c = float(1.0 / 16777215.0);
+    const long k1 = std::lrint(std::min(float(k) * c, 1.0f) * 16777215.0f);
+    return float(k1) * c;
   }
   int64_t index(int i, int j) const override {
     const long long idx = index0(i, j);
@@ -49,6 +62,7 @@ class FramebufferPixels final : public PixelSource {
   }
   const Framebuffer& fb_;
   int x_, y_;
+  bool llvmpipe_;
 };
 
 }  // namespace
@@ -72,7 +86,7 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   // Feedback reports a COPY_PIXEL_TOKEN with the raster position; selection draws nothing.
   if (ctx->renderMode == GL_FEEDBACK) return selectFeedbackOf(*ctx).rasterPosToken(GL_COPY_PIXEL_TOKEN, ctx->rasterPos);
   if (ctx->renderMode != GL_RENDER || width == 0 || height == 0) return;
-  const FramebufferPixels src(ctx->fb, x, y, width, height, kind);
+  const FramebufferPixels src(ctx->fb, x, y, width, height, kind, ctx->profile == GL_COMPAT_PROFILE_LLVMPIPE);
   drawPixelSource(*ctx, src);
 }
 

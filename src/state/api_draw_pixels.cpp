@@ -66,11 +66,24 @@ int formatChannels(GLenum format, int ch[4]) {
   }
 }
 
+// A GL_UNSIGNED_INT depth component as the reference reads it (llvmpipe profile): its image is a
+// 32-bit unorm depth texture, whose sampler keeps only the top 23 bits, as the mantissa of a
+// float in [1, 2), and rescales: f = (1.m − 1) · fl(2^23 / (2^23 − 1)). Measured on Mesa 22.3.6:
+// with the z24 write round(f · (2^24 − 1)) it gives the stored depth of 10,240 random values
+// exactly (u / (2^32 − 1), the spec's §2.1.2 conversion, misses 5,750 of them by one unit).
+float depthFromUint32Llvmpipe(uint32_t u) {
+  const uint32_t bits = (u >> 9) | 0x3f800000u;
+  float f;
+  std::memcpy(&f, &bits, 4);
+  return (f - 1.0f) * float(8388608.0 / 8388607.0);
+}
+
 // The client image of glDrawPixels, read in place under the unpack modes (§3.6.4).
 class ClientPixels final : public PixelSource {
  public:
-  ClientPixels(const PixelStoreModes& m, int width, int height, GLenum format, GLenum type, const void* pixels)
-      : type_(type), swap_(m.swapBytes != GL_FALSE), lsbFirst_(m.lsbFirst != GL_FALSE) {
+  ClientPixels(const PixelStoreModes& m, int width, int height, GLenum format, GLenum type, const void* pixels,
+               bool llvmpipe)
+      : type_(type), swap_(m.swapBytes != GL_FALSE), lsbFirst_(m.lsbFirst != GL_FALSE), llvmpipe_(llvmpipe) {
     w = width;
     h = height;
     kind = format == GL_DEPTH_COMPONENT ? PixelKind::Depth
@@ -126,7 +139,9 @@ class ClientPixels final : public PixelSource {
     }
   }
   float depth(int i, int j) const override {
-    return normalised(type_, loadElement(at(i, j), elemBytes_, swap_));
+    const uint32_t e = loadElement(at(i, j), elemBytes_, swap_);
+    if (llvmpipe_ && type_ == GL_UNSIGNED_INT) return depthFromUint32Llvmpipe(e);
+    return normalised(type_, e);
   }
   int64_t index(int i, int j) const override {
     if (type_ == GL_BITMAP) {
@@ -152,7 +167,7 @@ class ClientPixels final : public PixelSource {
   const uint8_t* at(int i, int j) const { return base_ + size_t(j) * rowBytes_ + size_t(i) * groupBytes_; }
   const uint8_t* base_ = nullptr;
   GLenum type_;
-  bool swap_, lsbFirst_;
+  bool swap_, lsbFirst_, llvmpipe_;
   size_t rowBytes_ = 0, groupBytes_ = 0, skipBits_ = 0;
   int elemBytes_ = 1, n_ = 0;
   int ch_[4] = {0, 0, 0, 0};
@@ -204,7 +219,7 @@ GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format,
   // (§5.2-5.3, as the reference).
   if (ctx->renderMode == GL_FEEDBACK) return selectFeedbackOf(*ctx).rasterPosToken(GL_DRAW_PIXEL_TOKEN, ctx->rasterPos);
   if (ctx->renderMode != GL_RENDER || !pixels || width == 0 || height == 0) return;
-  const ClientPixels src(ctx->st.unpack, width, height, format, type, pixels);
+  const ClientPixels src(ctx->st.unpack, width, height, format, type, pixels, ctx->profile == GL_COMPAT_PROFILE_LLVMPIPE);
   drawPixelSource(*ctx, src);
 }
 
