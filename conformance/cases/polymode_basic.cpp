@@ -234,8 +234,7 @@ CONF_CASE(polymode_offset_fill_depth, "polygon-offset depth", 64, 64) {
 }
 
 // Polygon offset of LINE edges by slope only (factor, no units) over a filled, tilted quad, then
-// unoffset edges in front. (Line stipple on LINE-mode edges is not covered: ours differs from
-// the reference on some pixels, its counter rule there is not probed.)
+// unoffset edges in front. (Line stipple on LINE-mode edges: polymode_stipple.cpp.)
 CONF_CASE(polymode_offset_slope_lines, "polygon-mode polygon-offset lines depth", 64, 64) {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
