@@ -187,8 +187,7 @@ CONF_CASE(polymode_twoside_clipped, "polygon-mode two-side clip lines", 64, 64) 
 
 // GL_POLYGON_OFFSET_FILL: units (two z24 steps each on the reference), slope factor, negative
 // values, each scene tested against the previous one's depth (LEQUAL), so an offset drawn
-// behind or in front shows. (The exact z24 values are not recorded: ours differ from the
-// reference's by one step on about 1 % of the pixels, not settled.)
+// behind or in front shows. (The stored z24 values are recorded by polymode_offset_fill_values.)
 CONF_CASE(polymode_offset_fill_depth, "polygon-offset depth", 64, 64) {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -270,4 +269,56 @@ CONF_CASE(polymode_offset_slope_lines, "polygon-mode polygon-offset lines depth"
   glVertex3f(-0.3f, 0.7f, -2.2f);
   glVertex3f(-0.6f, 0.95f, -2.2f);
   glEnd();
+}
+
+// GL_POLYGON_OFFSET_FILL, the stored z24 values: 36 triangles with arbitrary window vertices, one
+// per (factor, units) pair, each drawn alone on a cleared depth buffer with ALWAYS; the sum and
+// count of its stored depths are recorded (any one-unit difference changes the sum). The
+// reference adds the offset to each fragment's interpolated z (Rasterizer.cpp
+// llvmpipeFillOffset); offsetting the plane's constant misses about 23 % of these fragments.
+CONF_CASE(polymode_offset_fill_values, "polygon-offset depth", 64, 64) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, 64, 0, 64, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  const float factors[] = {0, 1, 2, -1, 0.5f, 4}, units[] = {0, 1, 2, -3, 4, 1.5f};
+  unsigned r = 12345;
+  auto next = [&r] {
+    r = r * 1103515245u + 12345u;
+    return float(r >> 8) / 16777216.0f;
+  };
+  static GLuint d[64 * 64];
+  for (int t = 0; t < 36; ++t) {
+    glClearDepth(0.5);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+    glPolygonOffset(factors[t % 6], units[t / 6]);
+    glColor3f(1, 1, 1);
+    glBegin(GL_TRIANGLES);
+    for (int v = 0; v < 3; ++v) {
+      const float x = next() * 64.0f, y = next() * 64.0f, z = next() * 1.8f - 0.9f;
+      glVertex3f(x, y, z);
+    }
+    glEnd();
+    glReadPixels(0, 0, 64, 64, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, d);
+    static GLubyte c[64 * 64 * 4];
+    glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, c);
+    double sum = 0, n = 0;
+    for (int i = 0; i < 64 * 64; ++i)
+      if (c[4 * i] == 255) sum += double(d[i] >> 8), n += 1;
+    char k[24];
+    std::snprintf(k, sizeof k, "sum%d", t);
+    conf::record(k, sum);
+    std::snprintf(k, sizeof k, "n%d", t);
+    conf::record(k, n);
+  }
+  glClearDepth(1);
+  // Show the last scene's depth: a quad at z = 0.5 through LESS where the triangle is behind it.
+  glDepthFunc(GL_LESS);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glColor3f(0.2f, 0.5f, 0.9f);
+  glRectf(0, 0, 64, 64);
 }

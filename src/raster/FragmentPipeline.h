@@ -422,7 +422,7 @@ inline unsigned stencilDepthStage(const K& key, const Setup& s, Framebuffer& fb,
   if (key.depthFunc() != DepthFunc::Off) {
     ++st.depthTests;
     const float zmax = key.depth16() ? 65535.0f : 16777215.0f;
-    const lanes::F4 z = lanes::clamp01(evalPlane(key, s.z, fx, fy));
+    const lanes::F4 z = lanes::clamp01(hn::Add(evalPlane(key, s.z, fx, fy), lanes::splat(s.zOffset)));
     zi = lanes::roundToU32(hn::Mul(z, lanes::splat(zmax)));
     alignas(16) uint32_t storedArr[4];
     U4 stored;

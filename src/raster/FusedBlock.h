@@ -71,7 +71,7 @@ GL_COMPAT_AVX2_INLINE void shadeBlock(const K& key, const Setup& s, Framebuffer&
   if constexpr (K::depthFunc() != DepthFunc::Off) {
     static_assert(K::depthFunc() == DepthFunc::Less || K::depthFunc() == DepthFunc::LEqual);
     st.depthTests += 2;
-    const F8 z = clamp01(evalPlane<kLlvm>(s.z, fx, fy));
+    const F8 z = clamp01(add(evalPlane<kLlvm>(s.z, fx, fy), splat(s.zOffset)));
     const I8 zi = nearestInt(mul(z, splat(16777215.0f)));
     uint32_t* d = fb.depth32.data();
     const I8 stored = loadRows(d + row0, d + row1);

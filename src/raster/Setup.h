@@ -55,6 +55,9 @@ struct Setup {
   int64_t A[3], B[3], C[3];  // E_i(px,py) = A*px + B*py + C >= 0 inside (tie bias folded into C)
   int x0, y0, x1, y1;        // candidate pixels: bounding box ∩ rect, exclusive upper bounds
   Plane z, oow, col[4];      // col is col*oow when perspective
+  // llvmpipe profile: the polygon offset, added to each fragment's evaluated z before the clamp
+  // (Rasterizer.cpp llvmpipeFillOffset); 0 otherwise, which the add leaves exact.
+  float zOffset = 0;
   Plane tex[8][4];           // (s, t, r, q) of the units in key.texUnits, *oow when perspective
   Plane spec[3];             // secondary colour (FragOp::kColorSum, smooth), *oow when perspective
   Plane fog;                 // fog coordinate (FragOp::kFog), *oow when perspective
