@@ -202,14 +202,7 @@ TEST_P(ExtremeCoords, SharedEdgeCrossingTheEyePlaneStaysWatertight) {
     a[k] = stress::apply(P, float(q[ia[k]][0]), float(q[ia[k]][1]), float(q[ia[k]][2]));
     b[k] = stress::apply(P, float(q[ib[k]][0]), float(q[ib[k]][1]), float(q[ib[k]][2]));
   }
-  long long bad = 0;
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
-      if (stress::ambiguous(a, kSize, kSize, x, y) || stress::ambiguous(b, kSize, kSize, x, y)) continue;
-      const bool want = stress::covers(a, kSize, kSize, x + 0.5, y + 0.5) || stress::covers(b, kSize, kSize, x + 0.5, y + 0.5);
-      bad += want != (img[size_t(y) * kSize + size_t(x)] != 0);
-    }
-  EXPECT_EQ(bad, 0);
+  EXPECT_EQ(stress::unionMismatches(a, b, kSize, kSize, img), 0);
   EXPECT_GT(drawn, kSize * kSize / 4);  // the plane fills the lower half
   EXPECT_TRUE(ctx->guardsIntact());
 }
@@ -233,14 +226,7 @@ TEST_P(ExtremeCoords, FarSharedEdgeStaysWatertightWhenOneNeighbourIsNear) {
   // Window ortho: clip = (2x/64 - 1, 2y/64 - 1, 0, 1).
   auto clip = [](const float* p) { return stress::Clip{2.0 * p[0] / kSize - 1, 2.0 * p[1] / kSize - 1, 0, 1}; };
   const stress::Clip a[3] = {clip(v[0]), clip(v[1]), clip(v[2])}, b[3] = {clip(v[1]), clip(v[0]), clip(v[3])};
-  long long bad = 0;
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
-      if (stress::ambiguous(a, kSize, kSize, x, y) || stress::ambiguous(b, kSize, kSize, x, y)) continue;
-      const bool want = stress::covers(a, kSize, kSize, x + 0.5, y + 0.5) || stress::covers(b, kSize, kSize, x + 0.5, y + 0.5);
-      bad += want != (img[size_t(y) * kSize + size_t(x)] != 0);
-    }
-  EXPECT_EQ(bad, 0);
+  EXPECT_EQ(stress::unionMismatches(a, b, kSize, kSize, img), 0);
   EXPECT_GT(drawn, kSize * kSize / 2);  // the far triangle alone covers about half
   EXPECT_TRUE(ctx->guardsIntact());
 }

@@ -75,6 +75,19 @@ inline bool ambiguous(const Clip c[3], int w, int h, int px, int py, double d = 
   return false;
 }
 
+// Pixels of a w x h image whose coverage (non-zero) differs from the exact union of triangles a
+// and b; pixels ambiguous for either (an edge within the snapping slack) are skipped.
+inline long long unionMismatches(const Clip a[3], const Clip b[3], int w, int h, const std::vector<uint32_t>& img) {
+  long long bad = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (ambiguous(a, w, h, x, y) || ambiguous(b, w, h, x, y)) continue;
+      const bool want = covers(a, w, h, x + 0.5, y + 0.5) || covers(b, w, h, x + 0.5, y + 0.5);
+      bad += want != (img[size_t(y) * size_t(w) + size_t(x)] != 0);
+    }
+  return bad;
+}
+
 // Column-major 4x4 product out = a * b (GL order).
 inline void mul(const double a[16], const double b[16], double out[16]) {
   for (int r = 0; r < 4; ++r)
