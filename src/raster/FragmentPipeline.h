@@ -61,11 +61,14 @@ constexpr uint8_t kLaneCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3,
 
 // lanes::loadQuad of base[row0..row0+1] and base[row1..row1+1], except that with rightEdge the
 // dead lanes 1 and 3 read as 0 instead of the next rows' first pixels, which another worker
-// may be writing (TileBinner.h). The top border's dead lanes read the buffer's padding row,
-// which no tile owns.
-inline lanes::U4 loadQuadInTile(const uint32_t* base, size_t row0, size_t row1, bool rightEdge) {
-  if (!rightEdge) return lanes::loadQuad(base + row0, base + row1);
-  alignas(16) const uint32_t v[4] = {base[row0], 0u, base[row1], 0u};
+// may be writing (TileBinner.h), and a row not in `rows` (bit 0: row0, bit 1: row1) reads as 0
+// (Setup::rowParity: row -1, or another tile's row). The top border's dead lanes read the
+// buffer's padding row, which no tile owns.
+inline lanes::U4 loadQuadInTile(const uint32_t* base, size_t row0, size_t row1, bool rightEdge, unsigned rows = 3) {
+  if (!rightEdge && rows == 3) return lanes::loadQuad(base + row0, base + row1);
+  const bool r0 = rows & 1, r1 = rows & 2;
+  alignas(16) const uint32_t v[4] = {r0 ? base[row0] : 0u, r0 && !rightEdge ? base[row0 + 1] : 0u,
+                                     r1 ? base[row1] : 0u, r1 && !rightEdge ? base[row1 + 1] : 0u};
   return lanes::hn::Load(lanes::DU(), v);
 }
 
@@ -401,7 +404,8 @@ inline lanes::U4 logicOpQuad(const FragmentUniforms& u, lanes::U4 srcV, lanes::U
 // window space; stored with rounding (SPEC_NOTES 5.3).
 template <class K>
 inline unsigned stencilDepthStage(const K& key, const Setup& s, Framebuffer& fb, lanes::F4 fx, lanes::F4 fy,
-                                  size_t row0, size_t row1, bool rightEdge, unsigned live, LocalStats& st) {
+                                  size_t row0, size_t row1, bool rightEdge, unsigned rows, unsigned live,
+                                  LocalStats& st) {
   namespace hn = lanes::hn;
   using lanes::U4;
   const bool stencil = (key.fragOps() & FragOp::kStencil) != 0;
@@ -428,10 +432,10 @@ inline unsigned stencilDepthStage(const K& key, const Setup& s, Framebuffer& fb,
     U4 stored;
     if (key.depth16()) {
       const uint16_t* d = fb.depth16.data();
-      for (int i = 0; i < 4; ++i) storedArr[i] = d[idx[i]];
+      for (int i = 0; i < 4; ++i) storedArr[i] = (rows >> (i >> 1)) & 1 ? d[idx[i]] : 0u;
       stored = hn::Load(lanes::DU(), storedArr);
     } else {
-      stored = loadQuadInTile(fb.depth32.data(), row0, row1, rightEdge);
+      stored = loadQuadInTile(fb.depth32.data(), row0, row1, rightEdge, rows);
     }
     // Depth values are below 2^24: signed comparisons order them correctly.
     const lanes::I4 a = hn::BitCast(lanes::DI(), zi), b = hn::BitCast(lanes::DI(), stored);
@@ -499,6 +503,8 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
   // A quad at the right border of an odd-width buffer has dead lanes 1 and 3 on the first
   // pixels of the next rows, which belong to another tile: they must not be read.
   const bool rightEdge = qx + 1 >= fb.width;
+  // The rows this quad may read (Setup::rowParity; without it every quad reads both rows).
+  const unsigned rows = !s.rowParity ? 3u : (qy < s.y0 ? 2u : 3u) & (qy + 1 >= s.y1 ? 1u : 3u);
   const F4 fx = lanes::laneX(qx);
   const F4 fy = key.llvmpipe() ? lanes::laneRows(s.yFlip - qy, s.yFlip - qy - 1) : lanes::laneY(qy);
   const uint8_t ops = key.fragOps();
@@ -506,7 +512,7 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
   const bool earlyDepth = !lateDepth && (key.depthFunc() != DepthFunc::Off || (ops & FragOp::kStencil));
 
   if (earlyDepth) {
-    live = stencilDepthStage(key, s, fb, fx, fy, row0, row1, rightEdge, live, st);
+    live = stencilDepthStage(key, s, fb, fx, fy, row0, row1, rightEdge, rows, live, st);
     if (!live) return;
     st.samplesPassed += kLaneCount[live];
   }
@@ -558,7 +564,7 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
     }
     if (lateDepth) {
       if (key.depthFunc() != DepthFunc::Off || (ops & FragOp::kStencil)) {
-        live = stencilDepthStage(key, s, fb, fx, fy, row0, row1, rightEdge, live, st);
+        live = stencilDepthStage(key, s, fb, fx, fy, row0, row1, rightEdge, rows, live, st);
         if (!live) return;
       }
       st.samplesPassed += kLaneCount[live];
@@ -573,7 +579,7 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
   uint32_t* color = fb.color.data();
   U4 px;
   if (ops & (FragOp::kBlend | FragOp::kLogicOp)) {
-    const U4 dst = loadQuadInTile(color, row0, row1, rightEdge);
+    const U4 dst = loadQuadInTile(color, row0, row1, rightEdge, rows);
     st.blendedFragments += kLaneCount[live];
     px = (ops & FragOp::kLogicOp) ? logicOpQuad(*s.fragU, lanes::packUnorm8(rgba[0], rgba[1], rgba[2], rgba[3]), dst)
                                   : blendQuad(*s.fragU, key.llvmpipe(), rgba, dst);
@@ -584,7 +590,7 @@ inline void shadeQuad(const K& key, const Setup& s, Framebuffer& fb, int qx, int
   const uint32_t writeMask = (cw & 1 ? 0xffu : 0u) | (cw & 2 ? 0xff00u : 0u) | (cw & 4 ? 0xff0000u : 0u) |
                              (cw & 8 ? 0xff000000u : 0u);
   if (writeMask != 0xffffffffu) {
-    const U4 old = loadQuadInTile(color, row0, row1, rightEdge);
+    const U4 old = loadQuadInTile(color, row0, row1, rightEdge, rows);
     const U4 m = hn::Set(lanes::DU(), writeMask);
     px = hn::Or(hn::And(px, m), hn::AndNot(m, old));
   }

@@ -183,8 +183,9 @@ GL_COMPAT_AVX2_INLINE void fusedRasterCore(const K& key, const Setup& s, Framebu
   // λ ≤ 0 for every ρ² ≤ 1 when the view's bias and clamps keep λ = 0 from minifying
   // (FusedSample.h blockLambdaBase).
   if (const float l0 = sample::lambdaFinal(s.texU->view[0], 0.0f); l0 <= 0.0f) lod.lambdaUpTo1 = l0;
-  const int qx0 = s.x0 & ~1, qy0 = s.y0 & ~1;
-  for (int by = s.y0 & ~(kBlock - 1); by < s.y1; by += kBlock) {
+  const int par = s.rowParity;  // as rasterCore: quad rows at qy ≡ par (mod 2)
+  const int qx0 = s.x0 & ~1, qy0 = ((s.y0 - par) & ~1) + par;
+  for (int by = ((s.y0 - par) & ~(kBlock - 1)) + par; by < s.y1; by += kBlock) {
     for (int bx = s.x0 & ~(kBlock - 1); bx < s.x1; bx += kBlock) {
       bool full = true, empty = false;
       for (int k = 0; k < 3; ++k) {
@@ -216,7 +217,8 @@ GL_COMPAT_AVX2_INLINE void fusedRasterCore(const K& key, const Setup& s, Framebu
         for (int qx = std::max(bx, qx0); qx < xEnd; qx += 4) {
           const unsigned mA = quadMask(qx);
           const unsigned mB = qx + 2 < xEnd ? quadMask(qx + 2) : 0u;
-          if (mA && mB && qx + 3 < fb.width) {
+          // With rowParity a block reads only rows inside [y0, y1) (Setup::rowParity).
+          if (mA && mB && qx + 3 < fb.width && (!par || rowMask == 0xF)) {
             shadeBlock<K, Samp>(key, s, fb, qx, qy, mA, mB, be, beOow, lod, st);
           } else {
             if (mA) fragment::shadeQuad(key, s, fb, qx, qy, mA, st);

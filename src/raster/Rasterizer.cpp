@@ -65,8 +65,9 @@ constexpr int kBlock = 8;
 
 template <class K>
 void rasterCore(const K& key, const Setup& s, Framebuffer& fb, LocalStats& st) {
-  const int qx0 = s.x0 & ~1, qy0 = s.y0 & ~1;
-  for (int by = s.y0 & ~(kBlock - 1); by < s.y1; by += kBlock) {
+  const int par = s.rowParity;  // quad rows start at qy ≡ par (mod 2), blocks at by ≡ par (mod 8)
+  const int qx0 = s.x0 & ~1, qy0 = ((s.y0 - par) & ~1) + par;
+  for (int by = ((s.y0 - par) & ~(kBlock - 1)) + par; by < s.y1; by += kBlock) {
     for (int bx = s.x0 & ~(kBlock - 1); bx < s.x1; bx += kBlock) {
       bool full = true, empty = false;
       for (int k = 0; k < 3; ++k) {
@@ -80,7 +81,7 @@ void rasterCore(const K& key, const Setup& s, Framebuffer& fb, LocalStats& st) {
       if (empty) continue;
       const int yEnd = std::min(by + kBlock, s.y1), xEnd = std::min(bx + kBlock, s.x1);
       for (int qy = std::max(by, qy0); qy < yEnd; qy += 2) {
-        // Lanes outside the candidate rectangle (the quad grid is aligned to even pixels).
+        // Lanes outside the candidate rectangle (the quad grid is aligned to rowParity rows).
         unsigned rowMask = 0xF;
         if (qy < s.y0) rowMask &= 0xC;
         if (qy + 1 >= s.y1) rowMask &= 0x3;
@@ -406,6 +407,7 @@ void rasterTriangle(const RasterState& rs, const WinVertex& v0, const WinVertex&
     const WinVertex& b = ccw ? v1 : v0;
     const FloatSetup fs(a, b, v2);
     s.yFlip = fbHeight - 1;
+    s.rowParity = uint8_t(fbHeight & 1);
     s.z = fs.plane(a.z, b.z, v2.z);
     if (rs.fillOffset) s.zOffset = llvmpipeFillOffset(rs, a, b, v2);  // polygon offset (below)
     if (key.perspective) s.oow = fs.plane(a.oow, b.oow, v2.oow);
@@ -559,6 +561,7 @@ void rasterQuad(const RasterState& rs, const QuadSetup& q) {
   for (int c = 0; c < 3; ++c) s.spec[c] = conv(q.spec[c]);
   s.fog = conv(q.fog);
   s.yFlip = lp ? fbHeight - 1 : 0;
+  s.rowParity = lp ? uint8_t(fbHeight & 1) : uint8_t(0);
   s.white = isWhite(key, s);
   s.colourIsOow = colourIsOow(key, s);
   static constexpr int kTris[2][3] = {{0, 1, 2}, {0, 2, 3}};

@@ -74,6 +74,12 @@ struct Setup {
   // = oow), so each channel is oow(x, y)·w, one product for all four (FusedBlock.h).
   bool colourIsOow = false;
   int yFlip = 0;             // llvmpipe numerics: planes take y-down rows yFlip - py
+  // The parity of the first row of each 2x2 quad: quads are rows (qy, qy + 1) with qy ≡ rowParity
+  // (mod 2). 1 in the llvmpipe profile on a framebuffer of odd height: the reference pairs its
+  // y-down rows from the top (GL rows H-1/H-2, ..., 0/-1), and its per-quad LOD follows that
+  // pairing. A quad with a row outside [y0, y1) then never reads that row (row -1 does not
+  // exist; in tiles, the row is another worker's).
+  uint8_t rowParity = 0;
 };
 static_assert(std::is_trivially_copyable_v<Setup>);
 

@@ -11,13 +11,14 @@ void TileBinner::add(const Setup& s, const RasterKey& key, CoreFn core, Framebuf
   if (!tris_.empty() && (&fb != fb_ || &stats != stats_)) flush();
   fb_ = &fb;
   stats_ = &stats;
+  rowShift_ = s.rowParity;  // the same for every triangle of a framebuffer and profile
   tris_.push_back(Tri{s, key, core});
   pixels_ += uint64_t(s.x1 - s.x0) * uint64_t(s.y1 - s.y0);
   if (tris_.size() >= kMaxTris) flush();
 }
 
 void TileBinner::shadeTile(uint32_t tile, LocalStats& st) const {
-  const int tx0 = int(tile % uint32_t(cols_)) * kTile, ty0 = int(tile / uint32_t(cols_)) * kTile;
+  const int tx0 = int(tile % uint32_t(cols_)) * kTile, ty0 = int(tile / uint32_t(cols_)) * kTile - rowShift_;
   for (uint32_t i : bins_[tile]) {
     const Tri& t = tris_[i];
     Setup s = t.s;  // the shared set-up stays untouched: narrow a copy to the tile
@@ -38,13 +39,13 @@ void TileBinner::flush() {
   } else {
     // Bin in submission order, so each bin lists its triangles in that order.
     cols_ = (fb_->width + kTile - 1) / kTile;
-    rows_ = (fb_->height + kTile - 1) / kTile;
+    rows_ = (fb_->height + rowShift_ + kTile - 1) / kTile;
     const size_t tiles = size_t(cols_) * size_t(rows_);
     if (bins_.size() < tiles) bins_.resize(tiles);
     for (uint32_t i = 0; i < uint32_t(tris_.size()); ++i) {
       const Setup& s = tris_[i].s;  // x0 < x1, y0 < y1, inside the framebuffer (setup's clamp)
       const int c0 = s.x0 / kTile, c1 = (s.x1 - 1) / kTile;
-      const int r0 = s.y0 / kTile, r1 = (s.y1 - 1) / kTile;
+      const int r0 = (s.y0 + rowShift_) / kTile, r1 = (s.y1 - 1 + rowShift_) / kTile;
       for (int r = r0; r <= r1; ++r) {
         for (int c = c0; c <= c1; ++c) {
           const uint32_t t = uint32_t(r * cols_ + c);

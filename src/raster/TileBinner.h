@@ -56,6 +56,9 @@ class TileBinner {
   Framebuffer* fb_ = nullptr;
   GLCompatStats* stats_ = nullptr;
   int cols_ = 0, rows_ = 0;
+  // Tile rows start at kTile·r − rowShift_ (Setup::rowParity): tile borders fall between quad
+  // rows, so no quad is shaded by two tiles and the counters do not depend on the thread count.
+  int rowShift_ = 0;
   std::vector<std::vector<uint32_t>> bins_;  // per tile: indices into tris_, ascending
   std::vector<uint32_t> touched_;            // tiles with a non-empty bin
   std::vector<LocalStats> workerStats_;

@@ -275,19 +275,22 @@ TEST_P(Stats, HandCountedTriangleAndRectangle) {
   EXPECT_EQ(s.fragmentsShaded, 45u);
   EXPECT_EQ(s.fragmentsWritten, 45u);
   // Quads (2x2, aligned to even pixels) holding at least one: rows 10-11 .. 18-19 hold
-  // 5, 4, 3, 2, 1 of them.
+  // 5, 4, 3, 2, 1 of them (llvmpipe profile at this odd height, rows 9-10 .. 17-18: the same).
   EXPECT_EQ(s.quadsShaded, 15u);
 
   // glRect of 10 x 10 at even coordinates: 100 fragments in 25 quads, split over two
-  // triangles (quads on the diagonal are shaded by both).
+  // triangles (quads on the diagonal are shaded by both). In the llvmpipe profile at this odd
+  // height quads pair rows from the top (Setup::rowParity: 19/20, 21/22, ..., 29/30): 6 quad
+  // rows, 30 quads.
+  const unsigned quadRows = GetParam() == GL_COMPAT_PROFILE_LLVMPIPE && H % 2 ? 6u : 5u;
   gl_compatResetStats();
   glRecti(30, 20, 40, 30);
   s = gltest::stats();
   EXPECT_EQ(s.draws, 1u);
   EXPECT_EQ(s.trianglesIn, 2u);
   EXPECT_EQ(s.fragmentsShaded, 100u);
-  EXPECT_GE(s.quadsShaded, 25u);
-  EXPECT_LE(s.quadsShaded, 25u + 5u);
+  EXPECT_GE(s.quadsShaded, 5u * quadRows);
+  EXPECT_LE(s.quadsShaded, 5u * quadRows + quadRows);
   // A 1-pixel border column and row at the odd right and top edges of the buffer.
   gl_compatResetStats();
   glRecti(W - 1, 0, W, H);
