@@ -9,8 +9,11 @@
 #pragma once
 #include <gl_compat.h>
 
+#include <algorithm>
 #include <atomic>
+#include <functional>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "raster/Setup.h"
@@ -35,12 +38,41 @@ class TileBinner {
   // Shades every kept triangle and adds their counters to the stats given to add().
   void flush();
 
+  // Work other than shading on the same threads (the vertex stage, VertexStage.cpp loadAs):
+  // calls fn(w, begin, end) once for each of min(participants, maxParts) contiguous ranges
+  // [begin, end) cutting [0, n), w numbering the ranges from 0, and returns when all have
+  // returned. Not while flush() runs (both are called from the context's thread only).
+  template <class Fn>
+  void parallelFor(size_t n, unsigned maxParts, const Fn& fn) {
+    const unsigned P = std::min(pool_.participants(), maxParts ? maxParts : 1u);
+    if (P <= 1) return fn(0u, size_t(0), n);
+    const std::function<void(unsigned)> job = [&](unsigned w) {
+      if (w < P) fn(w, n * w / P, n * (w + 1) / P);
+    };
+    pool_.run(job);
+  }
+
  private:
+  // A kept triangle. Its Setup is stored compactly in store_ (pack/unpack below): the bytes
+  // before Setup::tex, the planes of the units up to the highest in key.texUnits, and the bytes
+  // from Setup::spec on. The unused units' planes (up to 384 of a Setup's ~650 bytes) are never
+  // read by a core for this key, and unpack leaves them as a fresh Setup has them (zeros), so
+  // the core sees the Setup that was added, bit for bit. sphere_map (9,216 triangles): the
+  // kept set-ups shrink from 6.0 MB to 2.9 MB, which add() writes and every tile reads back.
   struct Tri {
-    Setup s;
     RasterKey key;
     CoreFn core;
+    uint32_t at;       // offset of the packed Setup in store_
+    uint16_t texBytes;  // bytes of tex planes packed
+    int x0, y0, x1, y1;  // the candidate rectangle (binning)
   };
+  static size_t texBytesFor(const RasterKey& key) {
+    const unsigned units = key.texUnits ? 32u - unsigned(__builtin_clz(unsigned(key.texUnits))) : 0u;
+    return units * sizeof(Setup::tex[0]);
+  }
+  // Copies t's packed Setup into s, whose tex planes past `clean` bytes are zeros; returns the
+  // new such bound.
+  size_t unpack(const Tri& t, Setup& s, size_t clean) const;
   // A draw's triangles are kept up to this many, then drawn (bounds the memory of huge draws;
   // drawing a prefix first gives the same pixels, as the order per pixel is kept).
   static constexpr size_t kMaxTris = size_t(1) << 15;
@@ -52,6 +84,11 @@ class TileBinner {
 
   WorkerPool pool_;
   std::vector<Tri> tris_;
+  // Packed Setups (Tri::at), 8-byte aligned records; grown by hand, as a vector's resize would
+  // zero every byte before it is overwritten.
+  std::unique_ptr<uint64_t[]> store_;
+  size_t storeUsed_ = 0, storeCap_ = 0;  // in bytes
+  unsigned char* storeBytes() const { return reinterpret_cast<unsigned char*>(store_.get()); }
   uint64_t pixels_ = 0;  // sum of the kept candidate rectangles' areas
   Framebuffer* fb_ = nullptr;
   GLCompatStats* stats_ = nullptr;

@@ -101,6 +101,14 @@ void sphereMapST(const Vec3f& r, float* s, float* t) {
 
 Vec4 generateTexCoords(const TexGenUnit& g, const Vec4& current, const Vec4& obj, const Vec4& eye,
                        const Vec3f& normal) {
+  // The common environment-map setup, SPHERE_MAP on s and t alone: the same two formulas as the
+  // loop below, without the per-coordinate dispatch (bench sphere_map: 155 -> fewer instructions
+  // per vertex; same bits, the arithmetic is the same calls in the same order).
+  if (g.enabled == 3u && g.mode[0] == TexGenMode::SphereMap && g.mode[1] == TexGenMode::SphereMap) {
+    float s, t;
+    sphereMapST(reflectionVector(eye, normal), &s, &t);
+    return Vec4(s, t, current.z, current.w);
+  }
   float out[4] = {current.x, current.y, current.z, current.w};
   bool haveR = false;
   Vec3f r{0, 0, 0};
