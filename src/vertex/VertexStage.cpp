@@ -202,6 +202,17 @@ struct Assembler {
     }
   }
 
+  // The per-vertex counters of loadAs, kept per range so that ranges may run on several threads.
+  struct LoadCounts {
+    unsigned long long eye = 0, normal = 0, lightTerms = 0, lit = 0, litFast = 0, texGen = 0;
+    bool anyClipped = false;
+  };
+  // Vertices are independent, so with raster threads (rs.binner) a large batch is cut into one
+  // contiguous range per thread: each vertex gets the same arithmetic wherever it runs, and the
+  // counters are summed after (DESIGN.md Numerics: bit-identical whatever the thread count). The
+  // single-threaded vertex stage was a third of a 2-thread sphere_map frame, with the worker idle.
+  static constexpr size_t kParallelVertices = 4096;
+
   template <bool Fused>
   void loadAs(const VertexBatch& b) {
     const size_t n = b.pos.size();
@@ -212,8 +223,35 @@ struct Assembler {
     } else {
       verts.resize(n);
     }
+    LoadCounts total;
+    if (rs.binner && n >= kParallelVertices) {
+      LoadCounts per[kMaxLoadThreads];
+      rs.binner->parallelFor(n, kMaxLoadThreads, [&](unsigned w, size_t begin, size_t end) {
+        loadRange<Fused>(b, begin, end, per[w]);
+      });
+      for (const LoadCounts& k : per) {
+        total.eye += k.eye, total.normal += k.normal, total.lightTerms += k.lightTerms;
+        total.lit += k.lit, total.litFast += k.litFast, total.texGen += k.texGen;
+        total.anyClipped |= k.anyClipped;
+      }
+    } else {
+      loadRange<Fused>(b, 0, n, total);
+    }
+    GLCompatStats& st = *rs.stats;
+    st.eyePositionVertices += total.eye;
+    st.eyeNormalVertices += total.normal;
+    st.lightTerms += total.lightTerms;
+    st.litVertices += total.lit;
+    st.litFastVertices += total.litFast;
+    st.texGenVertices += total.texGen;
+    anyClipped |= total.anyClipped;
+  }
+  static constexpr unsigned kMaxLoadThreads = 16;
+
+  template <bool Fused>
+  void loadRange(const VertexBatch& b, size_t begin, size_t end, LoadCounts& k) const {
     ClipVertex leanTmp;  // lean: each vertex is computed here, then the parts the draw has kept
-    for (size_t i = 0; i < n; ++i) {
+    for (size_t i = begin; i < end; ++i) {
       ClipVertex& cv = lean ? leanTmp : verts[i];
       // The scratch is reused between draws: start a full record from zeros, as a fresh vector
       // gave (a lean one copies out only what is computed below).
@@ -232,19 +270,19 @@ struct Assembler {
       const LightingSetup& lit = vs.materialSetups ? vs.materialSetups[vs.materialOf[i]] : vs.light;
       if (vs.needEye || (vs.materialSetups && lit.needEye)) {
         eye = transform(vs.modelview, b.pos[i]);
-        ++rs.stats->eyePositionVertices;
+        ++k.eye;
       }
       if (vs.needNormal) {
         normal = eyeNormal(vs.normalTransform, i < b.normal.size() ? b.normal[i] : Vec3f{0, 0, 1});
-        ++rs.stats->eyeNormalVertices;
+        ++k.normal;
       }
       if (vs.lighting) {
         // Lit colours, clamped (§2.14.6), replace the vertex colour (§2.14); with the colour sum
         // on, the specular part goes to the secondary colour (§3.9).
-        lightVertex(lit, eye, normal, b.color[i], cv.color, cv.back, &rs.stats->lightTerms,
+        lightVertex(lit, eye, normal, b.color[i], cv.color, cv.back, &k.lightTerms,
                     vs.colorSum ? cv.spec : nullptr, vs.colorSum ? cv.backSpec : nullptr);
-        ++rs.stats->litVertices;
-        if (lit.fast) ++rs.stats->litFastVertices;
+        ++k.lit;
+        if (lit.fast) ++k.litFast;
       } else {
         // Colours are clamped to [0,1] per vertex (GL 1.5 §2.14.6, lighting off).
         for (int c = 0; c < 4; ++c) cv.color[c] = clamp01(b.color[i][c]);
@@ -270,7 +308,7 @@ struct Assembler {
         Vec4 tc = b.tex[i * size_t(b.texUnits) + size_t(u)];
         if ((vs.texGenUnits >> u) & 1u) {
           tc = generateTexCoords(vs.texGen[u], tc, b.pos[i], eye, normal);
-          ++rs.stats->texGenVertices;
+          ++k.texGen;
         }
         if ((vs.texMatrixIdentity >> u) & 1u) cv.tex[u] = tc;
         else cv.tex[u] = Fused ? transformFused(vs.texMatrix[u], tc) : transform(vs.texMatrix[u], tc);
@@ -294,7 +332,7 @@ struct Assembler {
             std::isfinite(cv.clip.w)))
         m |= 1u << 31;
       outMask[i] = m;
-      anyClipped |= m != 0;
+      k.anyClipped |= m != 0;
       if (lean) {
         LeanVertex& lv = leanVerts[i];
         lv.clip = cv.clip;
