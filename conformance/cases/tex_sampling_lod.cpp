@@ -181,44 +181,33 @@ CONF_CASE(tex_sampling_lod_rotated, "lod mipmap", 128, 128) {
   }
 }
 
-// A ground plane to the horizon, LINEAR_MIPMAP_LINEAR over levels of distinct solid colours:
-// every level transition and the trilinear weights are visible.
-CONF_CASE(tex_sampling_mipmap_ground_levels, "mipmap", 128, 128) {
+// A ground plane to the horizon in a w x h viewport, LINEAR_MIPMAP_LINEAR over levels of distinct
+// solid colours: every level transition and the trilinear weights are visible.
+static void groundLevels(int w, int h) {
   glEnable(GL_TEXTURE_2D);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   solidChain();
   texs::filters(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
-  texs::groundPlane(128, 128, 6.0f);
+  texs::groundPlane(w, h, 6.0f);
 }
-
 // The same plane with patterned levels and MODULATE.
-CONF_CASE(tex_sampling_mipmap_ground_pattern, "mipmap", 128, 128) {
+static void groundPattern(int w, int h) {
   glEnable(GL_TEXTURE_2D);
   glColor4f(0.9f, 0.8f, 1.0f, 1.0f);
   texs::uploadChain(GL_RGBA, 64, 64);
   texs::filters(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
-  texs::groundPlane(128, 128, 5.0f);
+  texs::groundPlane(w, h, 5.0f);
 }
+CONF_CASE(tex_sampling_mipmap_ground_levels, "mipmap", 128, 128) { groundLevels(128, 128); }
+CONF_CASE(tex_sampling_mipmap_ground_pattern, "mipmap", 128, 128) { groundPattern(128, 128); }
 
 // The same two planes at odd heights: the reference pairs its quad rows from the top of its
 // y-down buffer (GL rows H-1/H-2, ..., 0/-1), so one LOD per quad falls on other row pairs
 // than at an even height (Setup::rowParity); without that pairing 4469 and 6024 pixels miss
 // the bar (max 83 and 31). With more than one raster thread the tile rows shift with it
 // (TileBinner::rowShift_).
-CONF_CASE(tex_sampling_mipmap_ground_levels_odd, "mipmap lod", 96, 95) {
-  glEnable(GL_TEXTURE_2D);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  solidChain();
-  texs::filters(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
-  texs::groundPlane(96, 95, 6.0f);
-}
-CONF_CASE(tex_sampling_mipmap_ground_pattern_odd, "mipmap", 131, 97) {
-  glEnable(GL_TEXTURE_2D);
-  glColor4f(0.9f, 0.8f, 1.0f, 1.0f);
-  texs::uploadChain(GL_RGBA, 64, 64);
-  texs::filters(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
-  texs::groundPlane(131, 97, 5.0f);
-}
+CONF_CASE(tex_sampling_mipmap_ground_levels_odd, "mipmap lod", 96, 95) { groundLevels(96, 95); }
+CONF_CASE(tex_sampling_mipmap_ground_pattern_odd, "mipmap", 131, 97) { groundPattern(131, 97); }
 
 // A checker through gluBuild2DMipmaps (SGI's rounding, byte-exact in both), on the plane.
 CONF_CASE(tex_sampling_mipmap_ground_glu, "mipmap", 128, 128) {
